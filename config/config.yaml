@@ -1,0 +1,17 @@
+# Parameters of every computation in the report. Validated against config.schema.json
+# before any job runs; config/README.md documents each key.
+
+single_axis:
+  m: 1.0                    # proof mass m [kg]
+  k: [1.0, 25.0, 100.0]     # spring constants k [N/m]; ω₀ = √(k/m)
+  lam: [0.5, 2.5, 5.0]      # damping coefficients λ = c/(2m) [1/s]
+  F: 1.0                    # amplitude of the sinusoidal packaging motion f₁ [m]
+  A: 1.0                    # final displacement of the polynomial packaging motion f₂ [m]
+  t_end_over_pi: 6.0        # the runs span t ∈ [0, t_end_over_pi·π] [s]
+  n_t: 4001                 # samples per trajectory
+  gamma_cases: [2.0, resonance, 0.5]   # forcing frequencies as γ/ω₀, or γ₃ of eq (37)
+  gamma_plot_max_over_omega0: 4.0      # each amplitude curve spans γ ∈ [0, this·ω₀]
+  n_gamma: 2001             # samples per amplitude curve
+  rtol: 1.0e-11             # relative tolerance of solve_ivp
+  atol: 1.0e-12             # absolute tolerance of solve_ivp [m, m/s]
+  error_target: 1.0e-8      # largest admitted |analytic − numerical| [m]

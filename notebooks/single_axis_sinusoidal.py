@@ -1,0 +1,134 @@
+# ---
+# jupyter:
+#   jupytext:
+#     formats: py:percent
+#     text_representation:
+#       extension: .py
+#       format_name: percent
+#   kernelspec:
+#     display_name: Python 3
+#     language: python
+#     name: python3
+# ---
+
+# %% [markdown]
+# # Single-axis accelerometer under sinusoidal packaging motion
+#
+# The packaging moves as $f_1 = F\sin\gamma t$ and the proof mass starts at rest at the
+# centroid.  For every $(\omega_0, \lambda)$ of the configuration and every forcing frequency
+# (twice $\omega_0$, the resonance $\gamma_3$ where it exists, half $\omega_0$), the analytic
+# complete solution is compared with a numerical integration of eq. (7), and both are drawn
+# as phase portraits with the steady state.  Then the steady-state amplitude is drawn
+# against $\gamma$, resonance marked.
+
+# %% tags=["parameters"]
+# Defaults for working by hand; under the workflow a cell injected below replaces them.
+from mems_accel.notebook import defaults
+
+params, inputs, outputs = defaults("single_axis_sinusoidal")
+
+# %%
+import csv
+
+import numpy as np
+
+from mems_accel import forcing, plotting, single_axis, style
+from mems_accel.results import sci, write_json
+
+p = params["single_axis"]
+omega0s = [float(np.sqrt(k / p["m"])) for k in p["k"]]  # ω₀ = √(k/m) [rad/s]
+lams = p["lam"]
+t = np.linspace(0.0, p["t_end_over_pi"] * np.pi, p["n_t"])
+
+
+def forcing_frequency(case, omega0, lam):
+    """γ [rad/s] of a config case, or None where the case is resonance and there is none."""
+    return single_axis.resonance(omega0, lam) if case == "resonance" else case * omega0
+
+
+# %% [markdown]
+# ## Analytic against numerical solution
+
+# %%
+rows = []
+for omega0 in omega0s:
+    for lam in lams:
+        for case in p["gamma_cases"]:
+            gamma = forcing_frequency(case, omega0, lam)
+            if gamma is None:
+                continue
+            q, qd = single_axis.response(omega0=omega0, lam=lam, gamma=gamma, t=t, F=p["F"])
+            qn, qdn = single_axis.simulate(omega0=omega0, lam=lam, t=t, rtol=p["rtol"], atol=p["atol"],
+                                           forcing=forcing.sinusoidal(F=p["F"], gamma=gamma))
+            rows.append({"omega0": omega0, "lam": lam, "case": str(case), "gamma": gamma,
+                         "error_q": float(np.max(np.abs(q - qn))),
+                         "error_qdot": float(np.max(np.abs(qd - qdn)))})
+max_error = max(max(r["error_q"], r["error_qdot"]) for r in rows)
+print(f"{len(rows)} cases, largest |analytic - numerical| = {max_error:.2e}")
+assert max_error <= p["error_target"], f"analytic and numerical solutions differ by {max_error:.2e}"
+
+with open(outputs["errors"], "w", newline="") as fh:
+    writer = csv.DictWriter(fh, fieldnames=list(rows[0]))
+    writer.writeheader()
+    writer.writerows(rows)
+
+# %% [markdown]
+# ## Phase portraits (seed figure 6)
+# Solid: the complete solution from rest; dashed: the steady state it tends to.  A panel
+# without a resonance says so instead of drawing another frequency in its place.
+
+# %%
+fig, axes = plotting.grid(omega0s, lams)
+no_resonance = []
+for i, omega0 in enumerate(omega0s):
+    for j, lam in enumerate(lams):
+        ax = axes[i, j]
+        for color, case in zip(plotting.CASE_COLORS, p["gamma_cases"]):
+            gamma = forcing_frequency(case, omega0, lam)
+            if gamma is None:
+                no_resonance.append((omega0, lam))
+                plotting.note(ax, "no resonance:\n" + r"$\omega_0^2 \leq 2\lambda^2$")
+                continue
+            q, qd = single_axis.response(omega0=omega0, lam=lam, gamma=gamma, t=t, F=p["F"])
+            qp, qdp = single_axis.steady_state(omega0, lam, gamma, t, p["F"])
+            ax.plot(q, qd, color=color, label=plotting.case_label(case))
+            ax.plot(qp, qdp, color=color, ls="--", lw=0.8)
+handles, labels = axes[0, 0].get_legend_handles_labels()
+fig.legend(handles, labels, loc="lower center", ncol=len(labels), frameon=False)
+fig.tight_layout(rect=(0, 0.04, 1, 1))
+style.savefig(fig, outputs["phase_portraits_sinusoidal"])
+
+# %% [markdown]
+# ## Steady-state amplitude (seed figure 7)
+
+# %%
+fig, axes = style.figure(1, len(omega0s), figsize=(7.2, 2.9), squeeze=False)
+for ax, omega0 in zip(axes[0], omega0s):
+    gamma = np.linspace(0.0, p["gamma_plot_max_over_omega0"] * omega0, p["n_gamma"])
+    for color, lam in zip(plotting.CASE_COLORS, lams):
+        ax.plot(gamma, single_axis.amplitude(omega0, lam, gamma, F=p["F"]), color=color,
+                label=rf"$\lambda={lam:g}$")
+        g3 = single_axis.resonance(omega0, lam)
+        if g3 is not None and g3 <= gamma[-1]:
+            ax.plot([g3], [single_axis.amplitude(omega0, lam, g3, F=p["F"])], "o", color=color, ms=4)
+    ax.axhline(p["F"], color="0.4", lw=0.7, ls=":")
+    ax.set_title(rf"$\omega_0={omega0:g}$")
+    ax.set_xlabel(r"$\gamma$ [rad/s]")
+axes[0, 0].set_ylabel(r"$A(\omega_0,\lambda;\gamma)$ [m]")
+handles, labels = axes[0, 0].get_legend_handles_labels()
+fig.legend(handles, labels, loc="lower center", ncol=len(labels), frameon=False)
+fig.tight_layout(rect=(0, 0.08, 1, 1))
+style.savefig(fig, outputs["steady_state_amplitude"])
+
+# %%
+combos = ", ".join(rf"$(\omega_0, \lambda) = ({w:g}, {lam:g})$" for w, lam in no_resonance)
+write_json(outputs["numbers"], {
+    "max_error": f"${sci(max_error)}$",
+    "error_target": f"${sci(p['error_target'], 1)}$",
+    "n_cases": str(len(rows)),
+    "n_combinations": str(len(omega0s) * len(lams)),
+    "n_no_resonance": str(len(no_resonance)),
+    "no_resonance": combos or "none",
+    "rtol": f"${sci(p['rtol'], 1)}$",
+    "atol": f"${sci(p['atol'], 1)}$",
+})

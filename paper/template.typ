@@ -1,0 +1,24 @@
+// Pandoc template for the report's PDF. No date and no system fonts: the same sources
+// give the same bytes.
+#let horizontalrule = line(start: (25%, 0%), end: (75%, 0%))
+#set document(title: [$title$], author: "mems-accel", date: none)
+#set page(paper: "a4", margin: (x: 2.2cm, y: 2.4cm), numbering: "1")
+#set text(font: "Libertinus Serif", size: 10.5pt, lang: "en")
+#set par(justify: true)
+#set heading(numbering: "1.1")
+#set math.equation(numbering: "(1)")
+// Figures carry their number in the caption text, written by the report builder.
+#set figure(numbering: none)
+#set table(inset: 5pt, stroke: (x, y) => if y == 0 { (bottom: 0.6pt) } else { none })
+#show figure.where(kind: table): set figure.caption(position: top)
+#show link: set text(fill: rgb("#1f4e9c"))
+
+#align(center)[
+  #text(size: 16pt, weight: "bold")[$title$]
+  $if(subtitle)$#v(0.3em) #text(size: 11pt)[$subtitle$]$endif$
+]
+$if(abstract)$
+#block(inset: (x: 2em, y: 0.8em))[#text(weight: "bold")[Abstract.] $abstract$]
+$endif$
+
+$body$

@@ -1,0 +1,75 @@
+"""Load and validate the workflow configuration.
+
+The schema (``config/config.schema.json``) is the single statement of what each key means,
+its units, its bounds and its default.  Errors name the key and the rule it breaks, so a bad
+value stops the workflow before any job runs.
+"""
+
+import json
+from pathlib import Path
+
+import jsonschema
+import yaml
+
+from mems_accel import paths
+
+
+class ConfigError(ValueError):
+    """A configuration that cannot be used; the message names the key."""
+
+
+def load_schema(path=paths.SCHEMA):
+    return json.loads(Path(path).read_text())
+
+
+def read_yaml(path):
+    """Parse `path` as YAML (safe loader: values are data, never code)."""
+    try:
+        data = yaml.safe_load(Path(path).read_text())
+    except yaml.YAMLError as err:
+        raise ConfigError(f"{path} is not valid YAML: {err}") from None
+    return {} if data is None else data
+
+
+def _key(error):
+    parts = []
+    for p in error.absolute_path:
+        parts.append(f"[{p}]" if isinstance(p, int) else f".{p}")
+    return "".join(parts).lstrip(".") or "<top level>"
+
+
+def _with_defaults(instance, schema):
+    """Fill missing keys from the schema's defaults, recursing into objects."""
+    if schema.get("type") != "object" or not isinstance(instance, dict):
+        return instance
+    filled = dict(instance)
+    for name, sub in schema.get("properties", {}).items():
+        if name not in filled and "default" in sub:
+            filled[name] = json.loads(json.dumps(sub["default"]))
+        if name in filled:
+            filled[name] = _with_defaults(filled[name], sub)
+    return filled
+
+
+def validate(data, schema=None, source="config"):
+    """Return `data` with defaults filled in, or raise ConfigError naming each bad key."""
+    schema = load_schema() if schema is None else schema
+    if not isinstance(data, dict):
+        raise ConfigError(f"{source}: the top level must be a mapping of sections, got {type(data).__name__}")
+    data = _with_defaults(data, schema)
+    validator = jsonschema.Draft202012Validator(schema)
+    errors = sorted(validator.iter_errors(data), key=lambda e: list(map(str, e.absolute_path)))
+    if errors:
+        lines = [f"  `{_key(e)}`: {e.message} (rule: {e.validator})" for e in errors]
+        raise ConfigError(f"{source} is invalid:\n" + "\n".join(lines))
+    return data
+
+
+def load(path=paths.CONFIG):
+    """Read and validate the configuration file at `path`."""
+    return validate(read_yaml(path), source=str(path))
+
+
+def section(name, path=paths.CONFIG):
+    """One validated top-level section, e.g. ``section("single_axis")``."""
+    return load(path)[name]

@@ -1,0 +1,1 @@
+"""Symbolic derivations (SymPy): the equations every numerical model and the report use."""

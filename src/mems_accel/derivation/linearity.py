@@ -1,0 +1,277 @@
+"""Linearity of the single-axis accelerometer: the seed's §4 series argument, re-derived.
+
+The accelerometer "reads" the packaging acceleration through A ω0² ≈ γ² F (seed eq 41).  The
+relative error of that reading is
+
+    r(γ) − 1,   r = A ω0² / (γ² F) = ω0² / √D,   D = (ω0² − γ²)² + (2λγ)²,
+
+and the seed calls the accelerometer linear at γ when |r − 1| ≤ E (eq 42).  Here the series of
+r − 1 in γ (eq 44), its truncation (eq 45) and the bound γ_max it gives (eq 45–46) are derived
+with SymPy and compared with the seed's printed equations.  Every check is a difference that
+must simplify to zero, or an assumption query SymPy can settle.
+
+The exact (non-series) γ_max and everything numerical live in :mod:`mems_accel.linearity`.
+"""
+
+from functools import lru_cache
+
+import sympy as sm
+
+# Symbols.  All are positive: the series and the inequality are only used for ω0, γ > 0 and
+# λ ≥ 0 (λ = 0 is reached as a limit), and positivity lets SymPy drop |·| and pick signs.
+omega0, lam, gamma, F, E = sm.symbols("omega_0 lambda gamma F E", positive=True)
+N = sm.symbols("N", positive=True)  # the seed's misprinted tolerance in eq 45/46
+
+ORDER = 6  # the series of r − 1 is taken to O(γ⁶), as in seed eq 44
+
+
+def amplitude():
+    """Steady-state amplitude A(ω0, λ; γ), seed eq 27."""
+    return gamma**2 * F / sm.sqrt((omega0**2 - gamma**2) ** 2 + (2 * lam * gamma) ** 2)
+
+
+def response_ratio():
+    """r = A ω0² / (γ² F) = ω0² / √D: measured over true acceleration amplitude."""
+    return amplitude() * omega0**2 / (gamma**2 * F)  # γ² F cancels on construction
+
+
+def relative_error():
+    """r − 1, the signed relative error inside seed eq 42's absolute value."""
+    return response_ratio() - 1
+
+
+@lru_cache(maxsize=None)
+def relative_error_series():
+    """Series of r − 1 in γ about 0, truncated before O(γ⁶) (no ``O`` term)."""
+    return sm.expand(sm.series(relative_error(), gamma, 0, ORDER).removeO())
+
+
+def series_coefficients():
+    """Coefficients of γ² and γ⁴ in the series of r − 1.
+
+    Returns
+    -------
+    dict
+        ``{2: a1, 4: a2}`` with r − 1 = a1 γ² + a2 γ⁴ + O(γ⁶); the odd and constant terms vanish.
+    """
+    s = relative_error_series()
+    return {k: sm.cancel(s.coeff(gamma, k)) for k in (2, 4)}
+
+
+def seed_eq44_coefficients():
+    """The γ² and γ⁴ coefficients exactly as printed in seed eq 44."""
+    return {
+        2: -2 * lam**2 / omega0**4 + 1 / omega0**2,
+        4: 6 * lam**4 / omega0**8 - 6 * lam**2 / omega0**6 + 1 / omega0**4,
+    }
+
+
+def truncated_error():
+    """The series of r − 1 kept up to (and including) order γ², i.e. a1 γ²."""
+    return series_coefficients()[2] * gamma**2
+
+
+def truncated_condition():
+    """Seed eq 45 (its one-sided form): a1 γ² − E ≤ 0."""
+    return sm.Le(truncated_error() - E, 0)
+
+
+def seed_eq45_lhs():
+    """Left-hand side of seed eq 45 as printed."""
+    return gamma**2 * (omega0**2 - 2 * lam**2) / omega0**4 - E
+
+
+@lru_cache(maxsize=None)
+def gamma_max_series():
+    """Positive root of a1 γ² = E: γ_max = ω0² √(E / (ω0² − 2λ²)), valid for ω0² > 2λ²."""
+    roots = sm.solve(sm.Eq(truncated_error(), E), gamma)
+    # With all symbols positive SymPy returns the root that is positive when ω0² > 2λ².
+    (root,) = [x for x in roots if not x.could_extract_minus_sign()]
+    return root
+
+
+def gamma_max_small_damping():
+    """λ ≪ ω0 limit of :func:`gamma_max_series`: ω0 √E (seed eq 46 with E for N)."""
+    return sm.limit(gamma_max_series(), lam, 0)
+
+
+def seed_gamma_max_printed():
+    """Seed's printed γ_max (after eq 45), with N where E belongs."""
+    return omega0**2 * sm.sqrt(N / (omega0**2 - 2 * lam**2))
+
+
+def seed_eq46_printed():
+    """Seed eq 46 as printed: ω0 √N."""
+    return omega0 * sm.sqrt(N)
+
+
+def _gamma_max_series_display():
+    """ω0² √(E / (ω0² − 2λ²)) held unevaluated, so LaTeX prints it the way the seed does."""
+    ratio = sm.Pow(E / (omega0**2 - 2 * lam**2), sm.S.Half, evaluate=False)
+    return sm.Mul(omega0**2, ratio, evaluate=False)
+
+
+def _relative_error_display():
+    """ω0² / √((ω0² − γ²)² + (2λγ)²) − 1 held unevaluated, in the seed's eq 43 layout."""
+    d = sm.Add(
+        sm.Pow(omega0**2 - gamma**2, 2, evaluate=False),
+        sm.Pow(2 * lam * gamma, 2, evaluate=False),
+        evaluate=False,
+    )
+    return sm.Add(omega0**2 / sm.sqrt(d, evaluate=False), -1, evaluate=False)
+
+
+def _latex(expr, order="rev-lex"):
+    """LaTeX with the seed's term order: ω0² before λ² ("rev-lex"), or as built ("none")."""
+    return sm.latex(expr, order=order)
+
+
+def _is_zero(expr):
+    """True when `expr` simplifies to 0."""
+    return sm.simplify(expr) == 0
+
+
+def gamma_max_series_slope():
+    """d γ_max_series / dλ = 2 √E λ ω0² / (ω0² − 2λ²)^(3/2), for 0 < 2λ² < ω0²."""
+    return 2 * sm.sqrt(E) * lam * omega0**2 / (omega0**2 - 2 * lam**2) ** sm.Rational(3, 2)
+
+
+@lru_cache(maxsize=None)
+def _series_increases_with_lam():
+    """Whether :func:`gamma_max_series_slope` is the derivative and is positive where real.
+
+    ω0² = 2λ² + s with s > 0 parametrises exactly the region where the series bound is real,
+    so SymPy's assumptions can decide the sign there.
+    """
+    s = sm.symbols("s", positive=True)
+    real_region = {omega0: sm.sqrt(2 * lam**2 + s)}
+    slope = sm.diff(gamma_max_series(), lam).subs(real_region)
+    is_derivative = _is_zero(slope - gamma_max_series_slope().subs(real_region))
+    return is_derivative and sm.simplify(slope).is_positive is True
+
+
+@lru_cache(maxsize=None)
+def checks():
+    """Every symbolic check of this module, by name.
+
+    Returns
+    -------
+    dict of str to bool
+        True means the check passed (the stated identity or inequality holds).
+    """
+    coef, seed = series_coefficients(), seed_eq44_coefficients()
+    s = relative_error_series()
+    g_s = gamma_max_series()
+    at_root = truncated_error().subs(gamma, g_s) - E
+    return {
+        # The series has no constant or odd terms, and only γ², γ⁴ below O(γ⁶).
+        "series_has_only_gamma2_gamma4": _is_zero(s - coef[2] * gamma**2 - coef[4] * gamma**4),
+        "eq44_gamma2_coefficient": _is_zero(coef[2] - seed[2]),
+        "eq44_gamma4_coefficient": _is_zero(coef[4] - seed[4]),
+        # Eq 45 is the series cut after the γ² term ("up to order 2", not "less than 2").
+        "eq45_is_series_up_to_gamma2": _is_zero(truncated_error() - E - seed_eq45_lhs()),
+        "gamma_max_series_solves_eq45": _is_zero(at_root),
+        "gamma_max_series_formula": _is_zero(g_s - _gamma_max_series_display().doit()),
+        "display_forms_match": _is_zero(_relative_error_display().doit() - relative_error()),
+        # The printed γ_max solves eq 45 only after N is replaced by E.
+        "printed_gamma_max_solves_eq45_only_if_N_eq_E": _is_zero(
+            seed_eq45_lhs().subs(gamma, seed_gamma_max_printed()) - (N - E)
+        ),
+        "printed_gamma_max_with_E_for_N": _is_zero(seed_gamma_max_printed().subs(N, E) - g_s),
+        "small_damping_limit": _is_zero(gamma_max_small_damping() - omega0 * sm.sqrt(E)),
+        "eq46_with_E_for_N": _is_zero(seed_eq46_printed().subs(N, E) - gamma_max_small_damping()),
+        # r → 0 as γ → ∞, so r − 1 → −1 < −E: the response falls *below* 1 − E too.
+        "r_tends_to_zero_at_high_gamma": sm.limit(response_ratio(), gamma, sm.oo) == 0,
+        "series_gamma_max_increases_with_lambda": _series_increases_with_lam(),
+    }
+
+
+def seed_errata():
+    """Seed errata that the symbolic derivation settles.
+
+    Returns
+    -------
+    list of dict
+        One dict per item with keys ``id``, ``equation``, ``seed``, ``corrected``, ``check`` (what
+        was checked) and ``passed`` (True when the check confirms the correction).  The numeric
+        counterpart, which also tests the seed's damping claim against the exact γ_max, is
+        :func:`mems_accel.linearity.seed_errata`.
+    """
+    c = checks()
+    return [
+        {
+            "id": "eq43-absolute-value",
+            "equation": "43",
+            "seed": r"\frac{\omega_0^2}{\sqrt{D}} - 1 - E \le 0",
+            "corrected": r"\left|\frac{\omega_0^2}{\sqrt{D}} - 1\right| \le E",
+            "check": "lim_{gamma->oo} r = 0, so r - 1 -> -1 < -E: dropping |.| admits every "
+            "large gamma, where the response falls short by more than E",
+            "passed": c["r_tends_to_zero_at_high_gamma"],
+        },
+        {
+            "id": "eq45-order-phrase",
+            "equation": "45",
+            "seed": "only keeping terms with order less than 2",
+            "corrected": "only keeping terms up to order 2 in gamma",
+            "check": "eq 45 minus the series of r - 1 - E cut after gamma^2 simplifies to 0 "
+            "(order < 2 would keep only -E)",
+            "passed": c["eq45_is_series_up_to_gamma2"],
+        },
+        {
+            "id": "eq45-gamma-max-N",
+            "equation": "45 (gamma_max), 46",
+            "seed": r"\gamma_{max} = \omega_0^2 \sqrt{\frac{N}{\omega_0^2 - 2\lambda^2}}",
+            "corrected": r"\gamma_{max} = " + _latex(_gamma_max_series_display()),
+            "check": "substituting the printed formula into eq 45 leaves N - E; with E for N it "
+            "equals the positive root of eq 45, and its lambda -> 0 limit is omega_0 sqrt(E)",
+            "passed": c["printed_gamma_max_solves_eq45_only_if_N_eq_E"]
+            and c["printed_gamma_max_with_E_for_N"]
+            and c["eq46_with_E_for_N"],
+        },
+        {
+            "id": "gamma-max-inverse-lambda",
+            "equation": "after 46",
+            "seed": r"\gamma_{max} \propto 1/\lambda",
+            "corrected": r"\partial\gamma_{max}/\partial\lambda = "
+            + _latex(gamma_max_series_slope())
+            + r" > 0 \text{ for } 0 < 2\lambda^2 < \omega_0^2",
+            "check": "d(gamma_max_series)/d(lambda) > 0 wherever the series bound is real "
+            "(SymPy, with omega_0^2 = 2 lambda^2 + s, s > 0); eq 46 does not depend on lambda",
+            "passed": c["series_gamma_max_increases_with_lambda"],
+        },
+        {
+            "id": "damping-lowers-gamma-max-series",
+            "equation": "after 46; §5",
+            "seed": "increasing the damping reduces the operating range",
+            "corrected": "by the seed's own bound (eq 45), increasing lambda raises gamma_max "
+            "(see mems_accel.linearity.seed_errata for the exact result)",
+            "check": "same sign test as gamma-max-inverse-lambda",
+            "passed": c["series_gamma_max_increases_with_lambda"],
+        },
+    ]
+
+
+def latex():
+    """LaTeX for the report, printed from the expressions above.
+
+    Returns
+    -------
+    dict of str to str
+        ``relative_error``, ``linearity_condition``, ``relative_error_series``,
+        ``truncated_condition``, ``gamma_max_series`` and ``gamma_max_small_damping``.
+    """
+    g_max = sm.Symbol(r"\gamma_{max}")
+    r_1 = sm.Add(sm.Symbol("r"), -1, evaluate=False)
+    coef = series_coefficients()
+    series = sm.Add(coef[2] * gamma**2, coef[4] * gamma**4, sm.O(gamma**ORDER), evaluate=False)
+    err = _relative_error_display()
+    return {
+        "relative_error": _latex(sm.Eq(r_1, err, evaluate=False), "none"),
+        "linearity_condition": _latex(
+            sm.Le(sm.Abs(err, evaluate=False), E, evaluate=False), "none"
+        ),
+        "relative_error_series": _latex(r_1, "none") + " = " + _latex(series),
+        "truncated_condition": _latex(sm.Le(truncated_error(), E)),
+        "gamma_max_series": _latex(sm.Eq(g_max, _gamma_max_series_display(), evaluate=False)),
+        "gamma_max_small_damping": _latex(sm.Eq(g_max, gamma_max_small_damping())),
+    }

@@ -1,0 +1,335 @@
+"""Single-axis accelerometer, derived with SymPy (seed §2.2 and §3.1).
+
+A point proof mass m sits on a spring k inside a packaging whose centroid follows a
+prescribed f(t).  The coordinate q₁ is the proof mass's displacement from the centroid.
+Everything the numerical module and the report use is derived here once: the Lagrangian, the
+Rayleigh dissipation function, the equation of motion, the steady state from complex
+exponentials, the homogeneous solutions with their constants, the amplitude's stationary
+points and its limits.  ``checks()`` substitutes each result back and simplifies the residual.
+"""
+
+from dataclasses import dataclass
+from functools import lru_cache
+
+import sympy as sm
+
+t = sm.Symbol("t", real=True)
+m, k, c, h, F = sm.symbols("m k c h F", positive=True)
+omega0 = sm.Symbol("omega_0", positive=True)
+lam = sm.Symbol("lambda", positive=True)
+gamma = sm.Symbol("gamma", positive=True)
+f = sm.Function("f", real=True)(t)
+q = sm.Function("q_1", real=True)(t)
+qd, qdd = q.diff(t), q.diff(t, 2)
+C1, C2 = sm.symbols("A B")  # the seed's names for the homogeneous constants
+# Parameters of the packaging motions, named as in the seed (A clashes with the constant
+# above, hence the suffix; both print as the seed's letters).
+A_f = sm.Symbol("A", positive=True)
+F_f, gamma_f = F, gamma
+
+# ω₀² = k/m and 2λ = c/m (seed, below eq 6), as substitutions from (k, c) to (ω₀, λ).
+TO_OMEGA_LAMBDA = {k: m * omega0**2, c: 2 * m * lam}
+
+
+@dataclass(frozen=True)
+class SingleAxis:
+    """The derivation's results, as SymPy expressions in t, q₁(t) and f(t)."""
+
+    T: sm.Expr  # kinetic energy of the proof mass
+    U: sm.Expr  # spring energy
+    L: sm.Expr  # Lagrangian T − U
+    R: sm.Expr  # Rayleigh dissipation function
+    eom: sm.Expr  # Euler–Lagrange residual, = 0 on solutions, in k and c
+    eom_normal: sm.Expr  # q̈ + 2λq̇ + ω₀²q + f̈, = 0 on solutions
+    forcing: sm.Expr  # −f̈ for f₁ = F sin γt
+    Z: sm.Expr  # complex amplitude of the steady state
+    amplitude: sm.Expr  # |Z|, eq (27)
+    phase_arg: sm.Expr  # the complex number whose argument is φ, eq (28)
+    q_p: sm.Expr  # steady state, eq (26), written with cos φ and sin φ eliminated
+    q_h: dict  # regime -> homogeneous solution with constants A, B
+    constants: dict  # regime -> {A: ..., B: ...} in q_p(0), q̇_p(0): the solution from rest
+    dA_dgamma: sm.Expr
+    stationary_points: list  # roots of dA/dγ in γ ∈ ℝ
+    resonance: sm.Expr  # γ₃ of eq (37)
+
+
+def euler_lagrange(L, R, coord):
+    """d/dt ∂L/∂q̇ − ∂L/∂q + ∂R/∂q̇, the residual of eq (1) for one coordinate."""
+    speed = coord.diff(t)
+    return L.diff(speed).diff(t) - L.diff(coord) + R.diff(speed)
+
+
+SPRING_LENGTH = q + h / 2  # seed §2.2: from the packaging's left wall to the proof mass
+SPRING_REST_LENGTH = h / 2
+
+
+def _energies():
+    T = m / 2 * (f + q).diff(t) ** 2
+    U = k / 2 * (SPRING_LENGTH - SPRING_REST_LENGTH) ** 2
+    R = c / 2 * qd**2
+    return T, U, R
+
+
+def _steady_state():
+    """Complex exponential: −f̈₁ = γ²F sin γt = Im(γ²F e^{iγt}), try q = Im(Z e^{iγt})."""
+    op = omega0**2 - gamma**2 + 2 * sm.I * lam * gamma  # what the operator multiplies Z by
+    Z = gamma**2 * F / op
+    modulus = sm.sqrt(sm.re(op) ** 2 + sm.im(op) ** 2)
+    amplitude = gamma**2 * F / modulus
+    # Im(Z e^{iγt}) with Z = γ²F·conj(op)/|op|²: no simplify needed on a real expression.
+    q_p = gamma**2 * F * sm.im(sm.expand_complex(sm.conjugate(op) * sm.exp(sm.I * gamma * t)))
+    return Z, amplitude, op, q_p / modulus**2
+
+
+def _stationary_points(amplitude):
+    """Roots of dA/dγ on the real line: γ = 0 and γ² = x solving the numerator's bracket."""
+    dA = sm.factor(sm.together(amplitude.diff(gamma)))
+    x = sm.Symbol("x", positive=True)
+    bracket = sm.cancel(sm.numer(dA) / (2 * F * gamma))
+    num, den = sm.fraction(sm.cancel(sm.solve(bracket.subs(gamma, sm.sqrt(x)), x)[0]))
+    if num.could_extract_minus_sign():
+        num, den = -num, -den
+    gamma3 = sm.sqrt(num) / sm.sqrt(den)  # = ω₀²/√(ω₀² − 2λ²), written as the seed does
+    return dA, [sm.Integer(0), -gamma3, gamma3], gamma3
+
+
+def _homogeneous():
+    """Solutions of q̈ + 2λq̇ + ω₀²q = 0 in the seed's three forms (eq 23–25, t restored)."""
+    s = sm.sqrt(lam**2 - omega0**2)
+    w = sm.sqrt(omega0**2 - lam**2)
+    return {
+        "overdamped": C1 * sm.exp(-(lam + s) * t) + C2 * sm.exp(-(lam - s) * t),
+        "critical": (C1 + C2 * t) * sm.exp(-lam * t),
+        "underdamped": sm.exp(-lam * t) * (C1 * sm.sin(w * t) + C2 * sm.cos(w * t)),
+    }
+
+
+# q_p(0) and q̇_p(0), kept symbolic so the constants read as in the seed's eq (29)–(34).
+qp0, qpd0 = sm.symbols(r"q_{1p}(0) \dot{q}_{1p}(0)")
+
+
+def _constants(q_h):
+    """A and B that start q_h + q_p at rest at the centroid, in terms of q_p(0), q̇_p(0)."""
+    eqs = [q_h.subs(t, 0) + qp0, q_h.diff(t).subs(t, 0) + qpd0]
+    return sm.solve(eqs, [C1, C2], dict=True)[0]
+
+
+@lru_cache(maxsize=None)
+def derive():
+    """Derive the single-axis model once per process and return a :class:`SingleAxis`."""
+    T, U, R = _energies()
+    L = T - U
+    eom = euler_lagrange(L, R, q)
+    eom_normal = sm.expand(eom.subs(TO_OMEGA_LAMBDA) / m)
+    forcing = -(F * sm.sin(gamma * t)).diff(t, 2)
+    Z, amplitude, op, q_p = _steady_state()
+    q_h = _homogeneous()
+    constants = {regime: _constants(expr) for regime, expr in q_h.items()}
+    dA, points, gamma3 = _stationary_points(amplitude)
+    return SingleAxis(
+        T=T, U=U, L=L, R=R, eom=eom, eom_normal=eom_normal, forcing=forcing,
+        Z=Z, amplitude=amplitude, phase_arg=op, q_p=q_p,
+        q_h=q_h, constants=constants, dA_dgamma=dA,
+        stationary_points=points, resonance=gamma3,
+    )
+
+
+def operator(expr):
+    """The left side of eq (7) applied to `expr`: ẍ + 2λẋ + ω₀²x."""
+    return expr.diff(t, 2) + 2 * lam * expr.diff(t) + omega0**2 * expr
+
+
+def seed_forms():
+    """The seed's printed equations that the checks compare with, as SymPy expressions.
+
+    These are quotations of the seed (its eq 3, 6, 25, 29–35, 37), kept here so that each
+    correction in the errata is computed against exactly what the seed prints.
+    """
+    fd = f.diff(t)
+    s = sm.sqrt(lam**2 - omega0**2)
+    w = sm.sqrt(omega0**2 - lam**2)
+    B_over = (qpd0 + (lam + s) * qp0) / (-2 * s)
+    B_under = -qp0
+    return {
+        "T_eq3": m / 2 * (2 * fd * qd + qd**2),
+        "eom_eq6": f.diff(t, 2) + qdd + omega0**2 * q + 2 * lam * qd,
+        "q_h_eq25": sm.exp(-lam * t) * (C1 * sm.sin(w) + C2 * sm.cos(w)),
+        "constants": {
+            "overdamped": {C1: -B_over - qp0, C2: B_over},
+            "critical": {C1: -qp0, C2: lam * (-qp0) - qpd0},
+            "underdamped": {C1: (lam * B_under - qpd0) / w, C2: B_under},
+        },
+        "dA_eq35": 2 * F * gamma * (2 * gamma**2 * lam**2 - gamma**2 * omega0**2 + omega0**4)
+        / (gamma**4 + 4 * gamma**2 * lam**2 - 2 * gamma**2 * omega0**2 + omega0**4)
+        ** sm.Rational(3, 2),
+        "gamma3_eq37": sm.sqrt(omega0**4 / (omega0**2 - 2 * lam**2)),
+    }
+
+
+def _zero(expr):
+    """True when `expr` simplifies to exactly zero."""
+    return sm.simplify(expr) == 0
+
+
+def _check(name, claim, residual, expect_zero=True):
+    residual = sm.simplify(residual)
+    passed = (residual == 0) == expect_zero
+    return {"name": name, "claim": claim, "residual": sm.latex(residual), "passed": bool(passed)}
+
+
+def _constants_checks(d, seed):
+    at_rest = {qp0: d.q_p.subs(t, 0), qpd0: d.q_p.diff(t).subs(t, 0)}
+    rows = []
+    for regime, derived in d.constants.items():
+        residual = sum((derived[s] - seed["constants"][regime][s]) ** 2 for s in (C1, C2))
+        rows.append(_check(f"constants_{regime}", f"eq (29)-(34): constants, {regime}", residual))
+        full = (d.q_h[regime] + d.q_p).subs(derived).subs(at_rest)
+        start = full.subs(t, 0) ** 2 + full.diff(t).subs(t, 0) ** 2
+        rows.append(_check(f"at_rest_{regime}", f"the {regime} complete solution starts at rest", start))
+    return rows
+
+
+def _homogeneous_checks(d, seed):
+    rows = []
+    for regime, q_h in d.q_h.items():
+        residual = operator(q_h)
+        if regime == "critical":
+            residual = residual.subs(omega0, lam)
+        rows.append(_check(f"q_h_{regime}", f"eq (23)-(25): {regime} solves the homogeneous ODE", residual))
+    rows.append(_check("q_h_eq25_as_printed", "eq (25) as printed (no t) does not solve it",
+                       operator(seed["q_h_eq25"]), expect_zero=False))
+    return rows
+
+
+def _limit_checks(d):
+    A_ = d.amplitude
+    phi = sm.atan(sm.im(d.phase_arg) / sm.re(d.phase_arg))
+    return [
+        _check("limit_gamma_inf", "eq (38): A -> F as gamma -> oo", sm.limit(A_, gamma, sm.oo) - F),
+        _check("limit_omega0_inf", "eq (39): A omega0^2/gamma^2 -> F as omega0 -> oo",
+               sm.limit(A_ * omega0**2 / gamma**2, omega0, sm.oo) - F),
+        _check("limit_phase", "phi -> 0 as omega0 -> oo", sm.limit(phi, omega0, sm.oo)),
+    ]
+
+
+_s = sm.Symbol("s", positive=True)
+
+
+def checks():
+    """Substitute every result back and simplify; one row per claim, with its residual."""
+    d, seed = derive(), seed_forms()
+    A_, op = d.amplitude, d.phase_arg
+    cos_phi, sin_phi = sm.re(op) / sm.Abs(op), sm.im(op) / sm.Abs(op)
+    seed_eom = euler_lagrange(seed["T_eq3"] - d.U, d.R, q)
+    rows = [
+        _check("eom", "eq (6)-(7): Euler-Lagrange with dissipation", d.eom_normal - seed["eom_eq6"]),
+        _check("eom_without_fdot2", "eq (3): dropping m fdot^2/2 leaves the equation unchanged",
+               seed_eom - d.eom),
+        _check("T_difference", "eq (3): T minus the seed's T is free of q", (d.T - seed["T_eq3"]).diff(q)
+               + (d.T - seed["T_eq3"]).diff(qd)),
+        _check("steady_state", "eq (26): q_p solves the driven ODE", operator(d.q_p) - d.forcing),
+        _check("amplitude", "eq (27): |Z| is the printed amplitude",
+               A_ - gamma**2 * F / sm.sqrt((omega0**2 - gamma**2) ** 2 + (2 * lam * gamma) ** 2)),
+        _check("phase", "eq (26), (28): q_p = A sin(gamma t - phi)",
+               A_ * (sm.sin(gamma * t) * cos_phi - sm.cos(gamma * t) * sin_phi) - d.q_p),
+        *_homogeneous_checks(d, seed),
+        *_constants_checks(d, seed),
+        _check("dA_dgamma", "eq (35): derivative of the amplitude", d.dA_dgamma - seed["dA_eq35"]),
+        _check("resonance", "eq (37): gamma_3, where omega0^2 - 2 lambda^2 = s^2 > 0",
+               (d.resonance - seed["gamma3_eq37"]).subs(omega0, sm.sqrt(2 * lam**2 + _s**2))),
+        *_limit_checks(d),
+        _check("lagrangian_has_U", "eq (4): T - L is the spring energy, not zero", d.T - d.L,
+               expect_zero=False),
+        _check("phase_range", "eq (28): Im of the phase argument is positive, so phi lies in (0, pi)",
+               sm.Integer(int(bool(sm.im(op).is_positive))) - 1),
+        _check("eom_free_of_h", "the equation of motion does not contain h",
+               sm.Integer(int(sm.simplify(d.eom).has(h)))),
+    ]
+    return rows
+
+
+def dotted(expr):
+    """Replace q₁(t), f(t) and their derivatives by plain symbols printed with dots."""
+    names = {q: "q_1", f: "f"}
+    subs = {}
+    for func, name in names.items():
+        subs[func.diff(t, 2)] = sm.Symbol(rf"\ddot{{{name[0]}}}{name[1:]}")
+        subs[func.diff(t)] = sm.Symbol(rf"\dot{{{name[0]}}}{name[1:]}")
+        subs[func] = sm.Symbol(name)
+    expr = sm.sympify(expr)
+    for old in sorted(subs, key=lambda e: -sm.count_ops(e)):  # highest derivative first
+        expr = expr.subs(old, subs[old])
+    return expr
+
+
+def _eq(lhs, rhs):
+    return sm.latex(dotted(lhs)) + " = " + sm.latex(dotted(rhs))
+
+
+def _generic_el():
+    """Eq (1): the Euler–Lagrange equation with a dissipation function, for coordinate qᵢ."""
+    qi, qdi, qdk = sm.symbols(r"q_i \dot{q}_i \dot{q}_k")
+    Lf, Rf = sm.Function(r"\mathcal{L}")(qi, qdi), sm.Function(r"\mathcal{F}")(qdi, qdk)
+    dL_dqd = sm.latex(sm.Derivative(Lf, qdi))
+    return (rf"\frac{{d}}{{dt}}\left({dL_dqd}\right) = " + sm.latex(sm.Derivative(Lf, qi))
+            + " - " + sm.latex(sm.Derivative(Rf, qdi)))
+
+
+def report_equations():
+    """LaTeX of every single-axis equation the report prints, keyed by name."""
+    d = derive()
+    fdd = f.diff(t, 2)
+    A_sym, phi = sm.Function("A")(omega0, lam, gamma), sm.Symbol(r"\phi")
+    eqs = {
+        "euler_lagrange": _generic_el(),
+        "kinetic": _eq(sm.Symbol("T"), sm.expand(d.T)),
+        "potential": _eq(sm.Symbol("U"), d.U),
+        "lagrangian": _eq(sm.Symbol(r"\mathcal{L}"), sm.expand(d.L)),
+        "dissipation": _eq(sm.Symbol(r"\mathcal{F}"), d.R),
+        "eom_kc": _eq(sm.expand(d.eom), 0),
+        "eom": _eq(sm.expand(d.eom_normal - fdd), -fdd),
+        "steady_state": sm.latex(sm.Symbol("q_{1p}")) + " = "
+        + sm.latex(A_sym) + sm.latex(sm.sin(sm.Add(gamma * t, -phi, evaluate=False), evaluate=False), order="none") + " = " + sm.latex(d.q_p),
+        "amplitude": _eq(A_sym, d.amplitude),
+        "phase": _eq(phi, sm.Function("arg")(d.phase_arg)),
+        "dA_dgamma": sm.latex(sm.Derivative(A_sym, gamma)) + " = " + sm.latex(d.dA_dgamma),
+        "resonance": sm.latex(sm.Symbol(r"\gamma_{2,3}")) + r" = \mp " + sm.latex(d.resonance),
+        "limit_gamma": sm.latex(sm.Limit(A_sym, gamma, sm.oo)) + " = "
+        + sm.latex(sm.limit(d.amplitude, gamma, sm.oo)),
+        "limit_omega0": sm.latex(sm.Limit(A_sym * omega0**2 / gamma**2, omega0, sm.oo)) + " = "
+        + sm.latex(sm.limit(d.amplitude * omega0**2 / gamma**2, omega0, sm.oo)),
+        "approximation": sm.latex(sm.Symbol("q_{1p}")) + r" \approx "
+        + sm.latex(sm.limit(d.q_p * omega0**2, omega0, sm.oo) / omega0**2),
+    }
+    for regime, q_h in d.q_h.items():
+        eqs[f"q_h_{regime}"] = _eq(sm.Symbol("q_{1h}"), q_h)
+        consts = d.constants[regime]
+        eqs[f"constants_{regime}"] = r",\qquad ".join(_eq(s, consts[s]) for s in (C1, C2))
+    return eqs
+
+
+def seed_errata():
+    """The seed's single-axis misprints, each tied to a check of :func:`checks` by name."""
+    s = seed_forms()
+    d = derive()
+    no_h = not sm.simplify(d.eom).has(h)
+    return [
+        {"id": "eq3", "equation": "Eq. (3)", "check": "eom_without_fdot2",
+         "seed": r"T = \tfrac12 m(2\dot f\dot q_1 + \dot q_1^2)",
+         "corrected": sm.latex(sm.Symbol("T")) + " = " + sm.latex(dotted(sm.expand(d.T)))
+         + r"; the term \tfrac12 m\dot f^2 may be dropped, it does not change the equation of motion",
+         "note": "the printed '=' is an equality only up to a term free of q_1"},
+        {"id": "eq4", "equation": "Eq. (4)", "check": "lagrangian_has_U",
+         "seed": r"\mathcal{L} = T - U = \tfrac12 m(2\dot f\dot q_1+\dot q_1^2) = \dots",
+         "corrected": r"\mathcal{L} = " + sm.latex(dotted(sm.expand(d.L))),
+         "note": "the middle member repeats T and omits -U"},
+        {"id": "eq25", "equation": "Eq. (25)", "check": "q_h_eq25_as_printed",
+         "seed": sm.latex(s["q_h_eq25"]), "corrected": sm.latex(d.q_h["underdamped"]),
+         "note": "the sine and cosine lack their argument t; as printed it solves nothing"},
+        {"id": "eq28", "equation": "Eq. (28)", "check": "phase_range",
+         "seed": r"\phi(t) \in [0, 2\pi)", "corrected": r"\phi \in (0, \pi) \text{ for } \lambda, \gamma > 0",
+         "note": "phi does not depend on t, and Im((omega0^2-gamma^2)+2i lambda gamma) = 2 lambda gamma > 0"},
+        {"id": "h_single", "equation": "Sec. 2.2.1", "check": "eom_free_of_h",
+         "seed": r"h = 1,\ d = 0.3", "corrected": r"\text{neither } h \text{ nor } d \text{ enters eq. (7)}",
+         "note": f"h cancels from U (checked: {no_h}); d belongs to the dual-axis model"},
+    ]

@@ -1,0 +1,63 @@
+"""Prescribed packaging motions f(t) for the single-axis model.
+
+Each motion is written once as a SymPy expression; its velocity and acceleration are
+differentiated symbolically and turned into NumPy functions, so no derivative is typed.
+"""
+
+from dataclasses import dataclass
+
+import numpy as np
+import sympy as sm
+
+from mems_accel._validate import positive
+
+from mems_accel.derivation.single_axis import A_f, F_f, gamma_f, t
+
+SINUSOIDAL = F_f * sm.sin(gamma_f * t)  # f₁, seed §2.2.1
+POLYNOMIAL = A_f * t**4 / (t**4 + 1)  # f₂, seed eq (8)
+
+
+@dataclass(frozen=True)
+class Forcing:
+    """A packaging motion: its expression and NumPy functions for f, ḟ and f̈."""
+
+    label: str
+    expr: sm.Expr
+
+    def __post_init__(self):
+        derivatives = [self.expr.diff(t, n) for n in range(3)]
+        funcs = [sm.lambdify(t, e, modules="numpy", cse=True) for e in derivatives]
+        object.__setattr__(self, "_funcs", funcs)
+        # An integrator asks for one time at a time; plain floats through `math` are faster.
+        object.__setattr__(self, "fddot_scalar", sm.lambdify(t, derivatives[2], modules="math", cse=True))
+
+    def _eval(self, n, time):
+        time = np.asarray(time, dtype=float)
+        return np.broadcast_to(self._funcs[n](time), time.shape).astype(float)
+
+    def f(self, time):
+        """f(t) [m]."""
+        return self._eval(0, time)
+
+    def fdot(self, time):
+        """ḟ(t) [m/s]."""
+        return self._eval(1, time)
+
+    def fddot(self, time):
+        """f̈(t) [m/s²]: the base acceleration that drives eq (7)."""
+        return self._eval(2, time)
+
+    def derivative_exprs(self):
+        """(f, ḟ, f̈) as SymPy expressions, for the report."""
+        return tuple(sm.simplify(self.expr.diff(t, n)) for n in range(3))
+
+
+def sinusoidal(F, gamma):
+    """f₁(t) = F sin(γt): amplitude `F` [m], angular frequency `gamma` [rad/s]."""
+    values = {F_f: positive("F", F), gamma_f: positive("gamma", gamma)}
+    return Forcing(f"sinusoidal(F={F:g}, gamma={gamma:g})", SINUSOIDAL.subs(values))
+
+
+def polynomial(A):
+    """f₂(t) = A t⁴/(t⁴ + 1): a start from rest that settles at `A` [m] (seed eq 8)."""
+    return Forcing(f"polynomial(A={A:g})", POLYNOMIAL.subs(A_f, positive("A", A)))

@@ -1,0 +1,99 @@
+"""Every path the project uses, built from the project root.
+
+The Snakefile, the notebooks and the tests import this module, so a file is named in one
+place only.  ``NOTEBOOK_IO`` lists, for each notebook, the files it reads and writes; the rules
+feed these to Snakemake, and a notebook opened by hand uses them as its defaults.
+"""
+
+import os
+from dataclasses import dataclass, field
+from pathlib import Path
+
+ROOT = Path(os.environ.get("MEMS_ACCEL_ROOT", Path(__file__).resolve().parents[2]))
+
+CONFIG = ROOT / "config" / "config.yaml"
+SCHEMA = ROOT / "config" / "config.schema.json"
+NOTEBOOKS = ROOT / "notebooks"
+FIGURES = ROOT / "figures"
+PAPER = ROOT / "paper"
+RESULTS = ROOT / "results"
+LOGS = ROOT / "logs"
+MATPLOTLIBRC = Path(__file__).with_name("matplotlibrc")
+MANIFEST = FIGURES / "SHA256SUMS"
+PACKAGE = Path(__file__).resolve().parent
+# Modules every notebook step uses; a change to one reruns every notebook.
+COMMON_CODE = ("notebook.py", "results.py", "style.py", "matplotlibrc", "paths.py")
+
+
+def rel(path):
+    """`path` relative to the project root, as Snakemake wants it."""
+    return str(Path(path).resolve().relative_to(ROOT.resolve()))
+
+
+@dataclass(frozen=True)
+class NotebookIO:
+    """The files one notebook reads and writes, by role."""
+
+    name: str
+    config: tuple  # top-level config sections the notebook reads
+    input: dict = field(default_factory=dict)
+    output: dict = field(default_factory=dict)
+    code: tuple = ()  # package modules (relative to src/mems_accel) the notebook relies on
+
+    @property
+    def source(self):
+        return NOTEBOOKS / f"{self.name}.py"
+
+    @property
+    def executed(self):
+        return RESULTS / "notebooks" / f"{self.name}.ipynb"
+
+    @property
+    def html(self):
+        return RESULTS / "notebooks" / f"{self.name}.html"
+
+
+def _results(name, *files):
+    return {Path(f).stem: RESULTS / name / f for f in files}
+
+
+def _figures(*files):
+    return {Path(f).stem: FIGURES / f for f in files}
+
+
+_SA = "single_axis_derivation"
+NOTEBOOK_IO = {
+    io.name: io
+    for io in [
+        NotebookIO(
+            name=_SA,
+            config=("single_axis",),
+            output=_results(_SA, "equations.json", "numbers.json", "checks.json"),
+            code=("derivation/single_axis.py",),
+        ),
+        NotebookIO(
+            name="single_axis_sinusoidal",
+            config=("single_axis",),
+            output={
+                **_results("single_axis_sinusoidal", "numbers.json", "errors.csv"),
+                **_figures("phase_portraits_sinusoidal.png", "steady_state_amplitude.png"),
+            },
+            code=("single_axis.py", "forcing.py", "plotting.py"),
+        ),
+        NotebookIO(
+            name="single_axis_polynomial",
+            config=("single_axis",),
+            output={
+                **_results("single_axis_polynomial", "numbers.json", "equations.json"),
+                **_figures("polynomial_forcing.png", "phase_portraits_polynomial.png"),
+            },
+            code=("single_axis.py", "forcing.py", "plotting.py"),
+        ),
+        NotebookIO(
+            name="schematics",
+            config=("single_axis",),
+            output=_figures("single_axis_schematic.png"),
+            code=("schematics.py",),
+        ),
+    ]
+}

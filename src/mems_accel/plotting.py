@@ -1,0 +1,33 @@
+"""Figures of the single-axis model; every figure uses the style of :mod:`mems_accel.style`."""
+
+from mems_accel import style
+
+CASE_COLORS = ("C0", "C1", "C2", "C3", "C4")
+
+
+def case_label(case):
+    """Legend text of a forcing-frequency case from the config: a ratio γ/ω₀ or 'resonance'."""
+    if case == "resonance":
+        return r"$\gamma=\gamma_3$ (resonance)"
+    return rf"$\gamma={case:g}\,\omega_0$"
+
+
+def grid(omega0s, lams, width=7.2, height=6.6):
+    """A figure with one panel per (ω₀, λ): rows ω₀, columns λ."""
+    fig, axes = style.figure(len(omega0s), len(lams), figsize=(width, height), squeeze=False)
+    for i, w in enumerate(omega0s):
+        for j, lam in enumerate(lams):
+            axes[i, j].set_title(rf"$\omega_0={w:g}$, $\lambda={lam:g}$")
+    for ax in axes.flat:
+        ax.locator_params(axis="x", nbins=4)
+    for ax in axes[-1]:
+        ax.set_xlabel(r"$q_1$ [m]")
+    for ax in axes[:, 0]:
+        ax.set_ylabel(r"$\dot q_1$ [m/s]")
+    return fig, axes
+
+
+def note(ax, text):
+    """Write `text` in a box in the panel's upper-left corner."""
+    ax.text(0.03, 0.97, text, transform=ax.transAxes, va="top", ha="left", fontsize=7,
+            bbox={"boxstyle": "round", "facecolor": "white", "edgecolor": "0.6", "alpha": 0.9})

@@ -1,0 +1,43 @@
+"""Results files the notebooks write and the report reads.
+
+Numbers go to ``numbers.json`` already formatted, equations to ``equations.json`` as LaTeX
+printed by SymPy, so the report never retypes what the code knows.  Writes are atomic: a
+killed job leaves the old file or none, never half of one.
+"""
+
+import json
+import math
+import os
+from pathlib import Path
+
+
+def write_json(path, data):
+    """Write `data` as sorted, indented JSON to `path` atomically."""
+    path = Path(path)
+    path.parent.mkdir(parents=True, exist_ok=True)
+    tmp = path.with_name(f".{path.name}.tmp")
+    tmp.write_text(json.dumps(data, indent=1, sort_keys=True, ensure_ascii=False) + "\n")
+    os.replace(tmp, path)
+    return path
+
+
+def read_json(path):
+    return json.loads(Path(path).read_text())
+
+
+def sci(x, digits=2):
+    """`x` in LaTeX scientific notation with `digits` significant figures, e.g. 3.0\\times10^{-9}."""
+    if x == 0 or not math.isfinite(x):
+        return f"{x:g}"
+    exponent = math.floor(math.log10(abs(x)))
+    mantissa = round(x / 10**exponent, digits - 1)
+    if abs(mantissa) >= 10:
+        mantissa, exponent = mantissa / 10, exponent + 1
+    if exponent == 0:
+        return f"{mantissa:.{digits - 1}f}"
+    return f"{mantissa:.{digits - 1}f}\\times10^{{{exponent}}}"
+
+
+def fixed(x, digits=3):
+    """`x` with `digits` decimals."""
+    return f"{x:.{digits}f}"

@@ -1,0 +1,50 @@
+"""Model drawings made from the model's own geometry (in place of the seed's sketches)."""
+
+import numpy as np
+from matplotlib.patches import Circle, Rectangle
+
+from mems_accel.derivation import single_axis as sa
+
+
+def zigzag(x0, x1, y, turns=6, amplitude=0.06):
+    """Points of a spring drawn from (x0, y) to (x1, y)."""
+    s = np.linspace(0.0, 1.0, 2 * turns + 3)
+    offsets = np.zeros_like(s)
+    offsets[2:-2] = amplitude * np.where(np.arange(2 * turns - 1) % 2 == 0, 1.0, -1.0)
+    return x0 + (x1 - x0) * s, y + offsets
+
+
+def single_axis(ax, h=1.0, f=0.0, q1=0.15):
+    """Packaging of width `h` centred at `f`, proof mass at f + `q1`, spring and damper."""
+    length = float(sa.SPRING_LENGTH.subs({sa.h: h, sa.q: q1}))  # ℓ = q₁ + h/2
+    wall = f - h / 2
+    mass_x = wall + length
+    ax.add_patch(Rectangle((wall, -0.3), h, 0.6, fill=False, lw=1.4, ec="0.3"))
+    ax.plot(*zigzag(wall, mass_x - 0.05, 0.0), color="C0", lw=1.2)
+    ax.plot([wall, mass_x - 0.18], [-0.18, -0.18], color="C3", lw=1.2)  # damper rod
+    ax.plot([mass_x - 0.16, mass_x, mass_x], [-0.18, -0.18, -0.05], color="C3", lw=1.2)
+    ax.add_patch(Rectangle((mass_x - 0.3, -0.23), 0.14, 0.1, fill=False, ec="C3", lw=1.2))
+    ax.add_patch(Circle((mass_x, 0.0), 0.05, color="C1", zorder=3))
+    _dimension(ax, f, mass_x, -0.42, r"$q_1$")
+    _dimension(ax, wall, wall + h, 0.42, r"$h$")
+    ax.axvline(f, color="0.5", ls=":", lw=0.8)
+    ax.annotate(r"$f(t)$", (f, -0.62), ha="center", fontsize=9)
+    ax.annotate(r"$m$", (mass_x, 0.09), ha="center", fontsize=9)
+    ax.annotate(r"$k$", (0.5 * (wall + mass_x), 0.1), ha="center", fontsize=9, color="C0")
+    ax.annotate(r"$c$", (mass_x - 0.23, -0.3), ha="center", fontsize=9, color="C3")
+    ax.annotate(r"$M$", (wall + 0.06, 0.2), fontsize=9, color="0.3")
+    ax.annotate("", (f + 0.75 * h, -0.62), (f + 0.55 * h, -0.62),
+                arrowprops={"arrowstyle": "->", "color": "0.2"})
+    ax.annotate(r"$x$", (f + 0.77 * h, -0.64), fontsize=9)
+    ax.set_aspect("equal")
+    ax.set_xlim(f - 0.65 * h, f + 0.85 * h)
+    ax.set_ylim(-0.72, 0.6)
+    ax.axis("off")
+    return {"spring_length": length, "rest_length": float(sa.SPRING_REST_LENGTH.subs(sa.h, h))}
+
+
+def _dimension(ax, x0, x1, y, label):
+    ax.annotate("", (x1, y), (x0, y), arrowprops={"arrowstyle": "<->", "color": "0.2", "lw": 0.8})
+    ax.annotate(label, (0.5 * (x0 + x1), y + 0.04), ha="center", fontsize=9)
+
+

@@ -1,0 +1,105 @@
+"""The configuration: defaults are valid, and each malformed config names its key."""
+
+import copy
+
+import pytest
+import yaml
+
+from mems_accel import config, paths
+
+
+def default():
+    return config.read_yaml(paths.CONFIG)
+
+
+def with_value(dotted, value):
+    """The default config with one key replaced (or removed when value is DELETE)."""
+    data = copy.deepcopy(default())
+    *parents, last = dotted.split(".")
+    node = data
+    for key in parents:
+        node = node[key]
+    if value is DELETE:
+        node.pop(last)
+    else:
+        node[last] = value
+    return data
+
+
+DELETE = object()
+
+# (key that is broken, replacement value, text the message must contain)
+MALFORMED = [
+    ("single_axis.m", 0.0, "single_axis.m"),
+    ("single_axis.m", -1.0, "single_axis.m"),
+    ("single_axis.m", "heavy", "single_axis.m"),
+    ("single_axis.k", [], "single_axis.k"),
+    ("single_axis.k", [1.0, -25.0], "single_axis.k[1]"),
+    ("single_axis.k", 25.0, "single_axis.k"),
+    ("single_axis.lam", [-0.5], "single_axis.lam[0]"),
+    ("single_axis.lam", ["0.5"], "single_axis.lam[0]"),
+    ("single_axis.F", True, "single_axis.F"),
+    ("single_axis.t_end_over_pi", 0.0, "single_axis.t_end_over_pi"),
+    ("single_axis.t_end_over_pi", -6.0, "single_axis.t_end_over_pi"),
+    ("single_axis.n_t", 10.5, "single_axis.n_t"),
+    ("single_axis.gamma_cases", ["resonant"], "single_axis.gamma_cases[0]"),
+    ("single_axis.gamma_cases", [], "single_axis.gamma_cases"),
+    ("single_axis.rtol", 0.0, "single_axis.rtol"),
+    ("single_axis.atol", -1e-12, "single_axis.atol"),
+    ("single_axis.error_target", "__import__('os').system('true')", "single_axis.error_target"),
+    ("single_axis.stiffness", 1.0, "single_axis"),
+]
+
+
+def test_default_config_is_valid():
+    cfg = config.load()
+    assert cfg["single_axis"]["k"] == [1.0, 25.0, 100.0]
+
+
+def test_schema_gives_every_key_a_type_description_and_default():
+    def walk(schema, where):
+        for name, sub in schema.get("properties", {}).items():
+            here = f"{where}.{name}".lstrip(".")
+            assert "description" in sub and "default" in sub, here
+            assert "type" in sub or "oneOf" in sub.get("items", {}) or "type" in sub.get("items", {}), here
+            walk(sub, here)
+
+    walk(config.load_schema(), "")
+
+
+def test_defaults_fill_missing_keys():
+    cfg = config.validate({"single_axis": {"m": 2.0}})
+    assert cfg["single_axis"]["m"] == 2.0
+    assert cfg["single_axis"]["lam"] == [0.5, 2.5, 5.0]
+
+
+@pytest.mark.parametrize("key,value,named", MALFORMED, ids=[f"{k}={v!r}" for k, v, _ in MALFORMED])
+def test_malformed_config_is_rejected_naming_the_key(key, value, named):
+    with pytest.raises(config.ConfigError) as err:
+        config.validate(with_value(key, value))
+    assert f"`{named}" in str(err.value)
+
+
+def test_yaml_syntax_error_names_the_file_and_line(tmp_path):
+    bad = tmp_path / "bad.yaml"
+    bad.write_text("single_axis:\n  m: [1.0\n  k: 2\n")
+    with pytest.raises(config.ConfigError, match=r"(?s)bad\.yaml is not valid YAML.*line 2"):
+        config.load(bad)
+
+
+def test_yaml_tags_are_never_executed(tmp_path):
+    bad = tmp_path / "bad.yaml"
+    bad.write_text("single_axis:\n  m: !!python/object/apply:os.system ['true']\n")
+    with pytest.raises(config.ConfigError, match="not valid YAML"):
+        config.load(bad)
+
+
+def test_top_level_must_be_a_mapping():
+    with pytest.raises(config.ConfigError, match="mapping"):
+        config.validate([1, 2, 3])
+
+
+def test_every_malformed_case_is_distinct_yaml():
+    # The corpus is meant as a set of distinct configurations, each written as YAML.
+    texts = {yaml.safe_dump(with_value(k, v)) for k, v, _ in MALFORMED}
+    assert len(texts) == len(MALFORMED)

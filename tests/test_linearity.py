@@ -1,0 +1,271 @@
+"""Linearity: exact γ_max against hand-derived cases and an independent root-finder, the seed's
+series against the exact result, optimal damping, and the symbolic derivation."""
+
+import numpy as np
+import pytest
+import sympy as sm
+
+from mems_accel import linearity as lin
+from mems_accel.derivation import linearity as der
+
+E_VALUES = [0.001, 0.01, 0.05, 0.1, 0.3, 0.7]
+SEED_OMEGA0 = [1.0, 5.0, 10.0]  # ω0 (rad/s) of the seed's figures 6–8
+SEED_LAM = [0.5, 2.5, 5.0]  # λ (1/s) of the seed's figures 6–8
+RTOL = 1e-12
+
+
+# --- exact γ_max against cases solved by hand ---------------------------------------------
+
+
+@pytest.mark.parametrize("E", E_VALUES)
+@pytest.mark.parametrize("omega0", [0.3, 1.0, 7.0])
+def test_undamped(omega0, E):
+    # λ = 0: r = ω0²/|ω0² − γ²| first reaches 1 + E at γ² = ω0²(1 − 1/(1 + E)).
+    g, side = lin.gamma_max_exact(omega0, 0.0, E, return_side=True)
+    assert g == pytest.approx(omega0 * np.sqrt(1 - 1 / (1 + E)), rel=RTOL)
+    assert side == 1
+
+
+@pytest.mark.parametrize("E", E_VALUES)
+def test_butterworth(E):
+    # ζ = 1/√2: D/ω0⁴ = 1 + (γ/ω0)⁴, so r = 1 − E at γ = ω0((1 − E)⁻² − 1)^(1/4).
+    omega0 = 3.0
+    g, side = lin.gamma_max_exact(omega0, omega0 / np.sqrt(2), E, return_side=True)
+    assert g == pytest.approx(omega0 * ((1 - E) ** -2 - 1) ** 0.25, rel=RTOL)
+    assert side == -1
+
+
+@pytest.mark.parametrize("E", E_VALUES)
+def test_overdamped(E):
+    # ζ = 1: D/ω0⁴ = (1 + y)², r = 1/(1 + y) = 1 − E at y = E/(1 − E).
+    assert lin.gamma_max_exact(2.0, 2.0, E) == pytest.approx(2 * np.sqrt(E / (1 - E)), rel=RTOL)
+    # ζ = 3: D/ω0⁴ = y² + 34y + 1 = (y + 17)² − 288 = (1 − E)⁻², so y = √(288 + (1−E)⁻²) − 17.
+    y = np.sqrt(288 + (1 - E) ** -2) - 17
+    g, side = lin.gamma_max_exact(0.5, 1.5, E, return_side=True)
+    assert g == pytest.approx(0.5 * np.sqrt(y), rel=1e-9)  # the hand formula cancels ~1e-10
+    assert side == -1
+
+
+@pytest.mark.parametrize("delta", [1e-4, 1e-7, 1e-10])
+@pytest.mark.parametrize("E", [0.01, 0.05])
+def test_narrow_excursion_just_below_zeta_opt(E, delta):
+    # With D/ω0⁴ = (y − y_p)² + D_min, y_p = 1 − 2ζ², D_min = 4ζ²(1 − ζ²), r = 1 + E at
+    # y = y_p − √((1+E)⁻² − D_min): a window of width ∝ √δ around the peak of r.
+    zeta = lin.optimal_damping_ratio_closed_form(E) * (1 - delta)
+    y_p, d_min = 1 - 2 * zeta**2, 4 * zeta**2 * (1 - zeta**2)
+    expected = np.sqrt(y_p - np.sqrt((1 + E) ** -2 - d_min))
+    g, side = lin.gamma_max_exact(1.0, zeta, E, return_side=True)
+    assert g == pytest.approx(expected, rel=1e-10)
+    assert side == 1
+    assert lin.gamma_max_scan(1.0, zeta, E) == pytest.approx((g, 1), rel=1e-9)
+    if delta <= 1e-7:  # too narrow for a plain 400-point scan, which finds the −E crossing
+        coarse, coarse_side = lin.gamma_max_scan(1.0, zeta, E, n=400, refine_peak=False)
+        assert coarse_side == -1 and coarse > 1.4 * g
+
+
+def test_tangent_peak_does_not_end_linear_range():
+    # At r_max = 1 + E exactly the response touches the band edge at the peak √(1 − 2ζ²) and
+    # stays in the band; γ_max is the −E crossing, beyond the peak.
+    E = 0.05
+    zeta = lin.optimal_damping_ratio_closed_form(E)
+    g, side = lin.gamma_max_exact(1.0, zeta, E, return_side=True)
+    assert side == -1 and g > 1.4 * np.sqrt(1 - 2 * zeta**2)
+    assert lin.response_ratio(g, 1.0, zeta) == pytest.approx(1 - E, rel=1e-13)
+
+
+# --- consistency: the band edge, the independent scan, broadcasting -----------------------
+
+
+ZETA_GRID = [0.0, 0.01, 0.1, 0.3, 0.5, 0.6, 0.69, 0.7071, 0.75, 1.0, 2.0, 30.0]
+
+
+@pytest.mark.parametrize("zeta", ZETA_GRID)
+def test_band_edge_and_scan(zeta):
+    omega0 = 4.0
+    for E in E_VALUES:
+        g, side = lin.gamma_max_exact(omega0, zeta * omega0, E, return_side=True)
+        r = lin.response_ratio(g, omega0, zeta * omega0)
+        assert r - 1 == pytest.approx(side * E, rel=1e-11)
+        assert lin.gamma_max_scan(omega0, zeta * omega0, E) == pytest.approx((g, side), rel=1e-10)
+        # Every γ below γ_max is inside the band (checked on a grid).
+        inside = lin.response_ratio(np.linspace(0, g, 500)[1:-1], omega0, zeta * omega0) - 1
+        assert np.all(np.abs(inside) <= E)
+
+
+def test_broadcasting_and_binding_side():
+    g, side = lin.gamma_max_exact([[1.0], [2.0]], [0.1, 1.9], 0.05, return_side=True)
+    assert g.shape == side.shape == (2, 2)
+    assert side.tolist() == [[1, -1], [1, -1]]
+    assert lin.binding_side(2.0, [0.1, 1.9], 0.05).tolist() == [1, -1]
+    assert isinstance(lin.gamma_max_exact(1.0, 0.1, 0.05), float)
+
+
+# --- the seed's approximations ------------------------------------------------------------
+
+
+@pytest.mark.parametrize("zeta", [0.0, 0.05, 0.1, 0.25, 0.5, 0.6])
+def test_series_error_vanishes_like_E(zeta):
+    # (series − exact)/exact → a2 E/(2 a1²), with a1, a2 the γ², γ⁴ coefficients (ω0 = 1).
+    coef = der.series_coefficients()
+    a1, a2 = (float(coef[k].subs({der.omega0: 1, der.lam: zeta})) for k in (2, 4))
+    E = np.array([1e-4, 1e-5, 1e-6]) * min(1.0, (lin.peak_ratio(zeta) - 1) * 100)
+    err = lin.gamma_max_series(1.0, zeta, E) / lin.gamma_max_exact(1.0, zeta, E) - 1
+    assert np.all(np.diff(np.abs(err)) < 0)
+    np.testing.assert_allclose(err / E, a2 / (2 * a1**2), rtol=2e-2, atol=1e-3)
+
+
+def test_series_not_applicable():
+    omega0, lam = np.meshgrid([1.0, 5.0, 10.0], np.linspace(0, 10, 41))
+    g = lin.gamma_max_series(omega0, lam, 0.05)
+    assert np.all(np.isnan(g) == (omega0**2 <= 2 * lam**2))
+    assert np.isnan(lin.gamma_max_series(1.0, 1.0, 0.05))
+    assert lin.gamma_max_small_damping(2.0, 0.04) == pytest.approx(0.4, rel=RTOL)
+    assert lin.gamma_max_series(2.0, 0.0, 0.04) == pytest.approx(0.4, rel=RTOL)
+
+
+def test_comparison_table():
+    rows = lin.comparison_table(SEED_OMEGA0, SEED_LAM, [0.01, 0.1])
+    assert len(rows) == 18
+    for row in rows:
+        assert row["series_applicable"] == (not np.isnan(row["gamma_max_series"]))
+        assert row["series_applicable"] == (row["omega0"] ** 2 > 2 * row["lam"] ** 2)
+        assert row["side"] in ("+E", "-E")
+        exact = row["gamma_max_exact"]
+        assert row["rel_err_small_damping"] == pytest.approx(
+            row["gamma_max_small_damping"] / exact - 1)
+    m = lin.gamma_max_map(np.linspace(0, 2, 7), [0.01, 0.1])
+    assert m["gamma_max_over_omega0"].shape == m["side"].shape == (2, 7)
+    assert m["zeta_opt"].shape == (2,)
+
+
+# --- optimal damping ----------------------------------------------------------------------
+
+
+@pytest.mark.parametrize("E", [1e-4, 0.01, 0.05, 0.1, 0.5, 0.9])
+def test_optimal_damping(E):
+    opt = lin.optimal_damping_ratio(E)
+    closed = lin.optimal_damping_ratio_closed_form(E)
+    assert opt.zeta == pytest.approx(closed, rel=1e-10)  # offset ~PEAK_RTOL, by design
+    assert 2 * closed * np.sqrt(1 - closed**2) == pytest.approx(1 / (1 + E), rel=1e-13)
+    assert lin.peak_ratio(closed) == pytest.approx(1 + E, rel=1e-13)
+    # The maximum over a ζ grid does not beat ζ_opt, and it beats the Butterworth ζ.
+    zeta = np.linspace(0, 2, 4001)
+    assert np.max(lin.gamma_max_exact(1.0, zeta, E)) <= opt.gamma_max_over_omega0 * (1 + 1e-12)
+    assert opt.gamma_max_over_omega0 > opt.gamma_max_over_omega0_butterworth
+    # Just below ζ_opt, γ_max drops to the peak of r at √(1 − 2ζ²).
+    below = lin.gamma_max_exact(1.0, opt.zeta * (1 - 1e-6), E)
+    assert below == pytest.approx(np.sqrt(1 - 2 * opt.zeta**2), rel=1e-2)
+    assert below < opt.gamma_max_over_omega0
+
+
+def test_optimal_damping_tends_to_butterworth():
+    zeta = [lin.optimal_damping_ratio_closed_form(E) for E in (1e-2, 1e-4, 1e-6, 1e-8)]
+    assert np.all(np.diff(zeta) > 0)
+    # ζ_opt ≈ (1 − √(2E)/2)/√2 for small E.
+    assert 1 / np.sqrt(2) - zeta[-1] == pytest.approx(np.sqrt(2e-8) / 2 / np.sqrt(2), rel=1e-3)
+
+
+# --- the seed's damping claims, exact -----------------------------------------------------
+
+
+@pytest.mark.parametrize("zeta", [0.05, 0.3, 0.58, 0.62, 1.0, 10.0])
+def test_log_slope_against_finite_difference(zeta):
+    E, h = 0.05, 1e-6
+    g = lin.gamma_max_exact(1.0, zeta * np.exp([-h, h]), E)
+    assert lin.log_slope_damping(zeta, E) == pytest.approx(np.diff(np.log(g))[0] / (2 * h),
+                                                           rel=1e-6)  # fmt: skip
+
+
+def test_damping_findings_contradict_seed():
+    f = lin.damping_findings(0.05)
+    assert f["increases_below_zeta_opt"] and f["decreases_above_zeta_opt"]
+    assert not f["more_damping_lowers_gamma_max"]
+    assert not f["gamma_max_proportional_to_inverse_lambda"]
+    assert f["slope_at_largest_zeta"] == pytest.approx(-1, abs=1e-5)
+    assert f["omega0_slope_below"][0] < 0  # near ζ_opt, raising ω0 lowers γ_max
+
+
+def test_seed_errata():
+    errata = lin.seed_errata(0.05)
+    ids = [e["id"] for e in errata]
+    assert len(ids) == len(set(ids)) == 7
+    for e in errata:
+        assert set(e) == {"id", "equation", "seed", "corrected", "check", "passed"}
+        assert e["passed"], e["id"]
+
+
+# --- validation and the workflow's verify ------------------------------------------------
+
+
+@pytest.mark.parametrize(
+    "kwargs, message",
+    [
+        ({"omega0": 0.0}, "`omega0` must be positive and finite, got 0.0"),
+        ({"omega0": [1.0, -2.0]}, "`omega0` must be positive and finite, got -2.0"),
+        ({"omega0": np.inf}, "`omega0` must be positive and finite, got inf"),
+        ({"lam": -0.1}, "`lam` must be non-negative and finite, got -0.1"),
+        ({"E": 1.5}, r"`E` must lie in \(0, 1\), got 1.5"),
+        ({"E": 0.0}, r"`E` must lie in \(0, 1\), got 0.0"),
+        ({"E": np.nan}, r"`E` must lie in \(0, 1\), got nan"),
+    ],
+)
+def test_validation(kwargs, message):
+    args = {"omega0": 1.0, "lam": 0.1, "E": 0.05} | kwargs
+    for f in (lin.gamma_max_exact, lin.gamma_max_series, lin.gamma_max_scan):
+        with pytest.raises(ValueError, match=message):
+            f(**args)
+
+
+def test_validation_of_zeta():
+    with pytest.raises(ValueError, match="`zeta` must be non-negative and finite, got -1.0"):
+        lin.log_slope_damping(-1.0, 0.05)
+
+
+def test_verify_passes_and_fails(monkeypatch):
+    assert lin.verify([1.0, 10.0], SEED_LAM, [0.01, 0.1]) == []
+    def wrong_scan(omega0, lam, E):
+        return 1.01 * lin.gamma_max_exact(omega0, lam, E), 1
+
+    monkeypatch.setattr(lin, "gamma_max_scan", wrong_scan)
+    with pytest.raises(AssertionError, match="quadratic root .* vs scan"):
+        lin.verify([1.0], [0.5], [0.05])
+    assert len(lin.verify([1.0], [0.5, 2.5], [0.05], raise_on_failure=False)) >= 2
+
+
+# --- symbolic derivation ------------------------------------------------------------------
+
+
+def test_symbolic_checks():
+    failed = [k for k, ok in der.checks().items() if not ok]
+    assert failed == []
+
+
+def test_series_coefficients_by_binomial_expansion():
+    # r = (1 + u)^(-1/2) = 1 − u/2 + 3u²/8 − …, with u = b γ² + γ⁴/ω0⁴, b = (4λ² − 2ω0²)/ω0⁴.
+    w, l = der.omega0, der.lam
+    b = (4 * l**2 - 2 * w**2) / w**4
+    coef = der.series_coefficients()
+    assert sm.simplify(coef[2] - (-b / 2)) == 0
+    assert sm.simplify(coef[4] - (-1 / (2 * w**4) + 3 * b**2 / 8)) == 0
+
+
+def test_series_coefficients_by_fit():
+    # Fit r − 1 against γ² and γ⁴ at small γ, numerically from seed eq 27.
+    omega0, lam = 2.0, 0.3
+    y = np.linspace(1e-4, 4e-3, 40) * omega0**2
+    err = lin.response_ratio(np.sqrt(y), omega0, lam) - 1
+    c3, c2, c1 = np.polyfit(y, err / y, 2)  # (r − 1)/γ² = a1 + a2 γ² + a3 γ⁴
+    coef = der.series_coefficients()
+    at = {der.omega0: omega0, der.lam: lam}
+    assert c1 == pytest.approx(float(coef[2].subs(at)), rel=1e-8)
+    assert c2 == pytest.approx(float(coef[4].subs(at)), rel=1e-4)
+
+
+def test_latex_strings():
+    tex = der.latex()
+    assert set(tex) == {"relative_error", "linearity_condition", "relative_error_series",
+                        "truncated_condition", "gamma_max_series", "gamma_max_small_damping"}
+    assert tex["gamma_max_series"] == (
+        r"\gamma_{max} = \omega_{0}^{2} \sqrt{\frac{E}{\omega_{0}^{2} - 2 \lambda^{2}}}")
+    assert r"\left|" in tex["linearity_condition"] and "O\\left(\\gamma^{6}\\right)" in (
+        tex["relative_error_series"])

@@ -1,0 +1,52 @@
+"""The workflow as a user runs it: bad configs stop it early, a built tree has nothing to do."""
+
+import shutil
+
+import pytest
+import yaml
+
+from conftest import ROOT, SNAKEMAKE, run
+
+
+def test_bad_config_stops_before_any_job_and_names_the_key(tmp_path):
+    cfg = yaml.safe_load((ROOT / "config" / "config.yaml").read_text())
+    cfg["single_axis"]["m"] = -1.0
+    bad = tmp_path / "bad.yaml"
+    bad.write_text(yaml.safe_dump(cfg))
+    proc = run([*SNAKEMAKE, "--cores", "1", "--configfile", str(bad), "--dry-run"])
+    assert proc.returncode != 0
+    assert "`single_axis.m`" in proc.stderr + proc.stdout
+    assert "localrule" not in proc.stdout and "Job stats" not in proc.stdout
+
+
+def test_yaml_syntax_error_in_config_stops_the_workflow(tmp_path):
+    bad = tmp_path / "bad.yaml"
+    bad.write_text("single_axis:\n  m: [1.0\n")
+    proc = run([*SNAKEMAKE, "--cores", "1", "--config", f"config={bad}", "--dry-run"])
+    assert proc.returncode != 0
+    assert "bad.yaml is not valid YAML" in proc.stderr + proc.stdout
+    assert "line 2" in proc.stderr + proc.stdout
+
+
+def test_lint_finds_nothing_but_the_missing_conda_environments():
+    """The one lint left is by design: the project installs with pip, not conda."""
+    proc = run([*SNAKEMAKE, "--lint"])
+    text = proc.stdout + proc.stderr
+    found = {line.strip() for line in text.splitlines() if line.startswith("    * ")}
+    assert found <= {"* Specify a conda environment or container for each rule.:"}, found
+
+
+@pytest.mark.slow
+def test_built_tree_has_nothing_to_do():
+    """After the README's build command, a second run has nothing to do."""
+    if not (ROOT / "paper" / "report.pdf").exists() or not (ROOT / ".snakemake").exists():
+        pytest.fail("build the report first with the README's setup command")
+    proc = run([*SNAKEMAKE, "--cores", "1", "--dry-run"])
+    assert proc.returncode == 0, proc.stderr
+    assert "Nothing to be done" in proc.stdout + proc.stderr
+
+
+def test_dag_is_rendered_without_graphviz():
+    assert shutil.which  # the dot program is not needed: snakemake --dag prints text
+    proc = run([*SNAKEMAKE, "--dag", "--cores", "1"])
+    assert proc.returncode == 0 and "digraph" in proc.stdout
