@@ -5,6 +5,7 @@
 
 include: "rules/common.smk"
 include: "rules/single_axis.smk"
+include: "rules/linearity.smk"
 include: "rules/report.smk"
 
 

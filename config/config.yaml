@@ -15,3 +15,13 @@ single_axis:
   rtol: 1.0e-11             # relative tolerance of solve_ivp
   atol: 1.0e-12             # absolute tolerance of solve_ivp [m, m/s]
   error_target: 1.0e-8      # largest admitted |analytic − numerical| [m]
+
+linearity:
+  E: [0.01, 0.05, 0.1]      # tolerances of |Aω₀²/(γ²F) − 1| ≤ E
+  omega0_wide: [1.0, 2.0, 5.0, 10.0, 20.0, 50.0]         # wider grid ω₀ [rad/s]
+  lam_wide: [0.0, 0.1, 0.5, 1.0, 2.5, 5.0, 10.0, 50.0]   # wider grid λ [1/s]
+  zeta_max: 1.5             # figures span ζ = λ/ω₀ ∈ (0, zeta_max]
+  n_zeta: 600
+  E_map_max: 0.3            # the (ζ, E) map spans E ∈ (0, E_map_max]
+  n_E: 150
+  rtol: 1.0e-9              # verification tolerance; the build fails above it

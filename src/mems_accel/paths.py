@@ -90,6 +90,16 @@ NOTEBOOK_IO = {
             code=("single_axis.py", "forcing.py", "plotting.py"),
         ),
         NotebookIO(
+            name="linearity",
+            config=("single_axis", "linearity"),
+            output={
+                **_results("linearity", "numbers.json", "equations.json", "tables.json",
+                           "comparison.csv", "errata.json"),
+                **_figures("linearity_errors.png", "gamma_max_map.png"),
+            },
+            code=("linearity.py", "derivation/linearity.py"),
+        ),
+        NotebookIO(
             name="schematics",
             config=("single_axis",),
             output=_figures("single_axis_schematic.png"),

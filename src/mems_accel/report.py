@@ -5,6 +5,7 @@ The source ``paper/report.md`` is Markdown with placeholders that the pipeline f
 ``{{eq:NOTEBOOK.KEY}}``   alone on a line: a numbered display equation from
                           ``results/NOTEBOOK/equations.json`` (LaTeX printed by SymPy);
 ``{{num:NOTEBOOK.KEY}}``  a number or short text from ``results/NOTEBOOK/numbers.json``;
+``{{tab:NOTEBOOK.KEY}}``  alone on a line: a Markdown table from ``results/NOTEBOOK/tables.json``;
 ``{{ref:NOTEBOOK.KEY}}``  the number of that equation, ``(n)``, or of a figure, ``Figure n``;
 ``![caption](path){#fig-id}`` a figure, numbered in order of appearance.
 
@@ -28,7 +29,7 @@ from pathlib import Path
 from mems_accel import paths
 from mems_accel.results import read_json
 
-PLACEHOLDER = re.compile(r"\{\{(eq|num|ref):([A-Za-z0-9_]+)\.([A-Za-z0-9_-]+)\}\}")
+PLACEHOLDER = re.compile(r"\{\{(eq|num|ref|tab):([A-Za-z0-9_]+)\.([A-Za-z0-9_-]+)\}\}")
 FIGURE = re.compile(r"^!\[(?P<caption>.*)\]\((?P<path>[^)]+)\)\{#(?P<id>fig-[A-Za-z0-9_-]+)[^}]*\}\s*$")
 EQUATION_LINE = re.compile(r"^\{\{eq:([A-Za-z0-9_]+)\.([A-Za-z0-9_]+)\}\}\s*$")
 LEFTOVER = re.compile(r"\{\{[^}]*\}\}")
@@ -49,7 +50,7 @@ class Resolver:
     numbers: dict = field(default_factory=dict)  # "nb.key" or "fig-id" -> its number
 
     def lookup(self, kind, notebook, key):
-        table = "equations" if kind == "eq" else "numbers"
+        table = {"eq": "equations", "num": "numbers", "tab": "tables"}[kind]
         path = self.results / notebook / f"{table}.json"
         if path not in self._cache:
             if not path.exists():
@@ -120,7 +121,7 @@ def _inline(p, numbers, resolver):
         raise ReportError(f"{{{{ref:{ident}}}}} names no equation or figure of the report")
     if kind == "eq":
         return "$" + resolver.lookup("eq", notebook, key) + "$"
-    return str(resolver.lookup("num", notebook, key))
+    return str(resolver.lookup(kind, notebook, key))
 
 
 def pandoc(args, text, cwd=None):

@@ -1,0 +1,432 @@
+"""Dual-axis accelerometer (seed §2.3, §3.2): simulation, linearisation and diagnostics.
+
+The equations come from :mod:`mems_accel.derivation.dual_axis` (Lagrange, code-generated);
+:func:`numpy_rhs` is an independent, hand-written Newton–Euler implementation of the same model
+used as a cross-check and benchmark.  State vector ``x = [q1, q2, q3, q̇1, q̇2, q̇3]``: ``q1, q2``
+[m] are the proof-mass centre relative to the packaging centre in the inertial axes, ``q3``
+[rad] the rotation of the proof mass relative to the packaging.  Parameter vector
+``p = [k1, k2, k3, k4, m, h, d, c]`` (N/m ×4, kg, m, m, N s/m).
+
+Packaging motions (seed §2.3.1, F = g0 = 1 m):
+
+* ``stationary``: f = g = θ = 0;
+* ``revolving``: f = F cos γt, g = g0 sin γt, θ = 0;
+* ``revolving_spinning``: as revolving, and θ = t/(2π) (the seed's "t/2π"; see
+  ``seed_errata()``, id ``theta``).
+"""
+
+import functools
+import math
+from dataclasses import dataclass
+
+import numpy as np
+import sympy as sm
+from scipy.integrate import solve_ivp
+from scipy.linalg import eigh
+
+from mems_accel.derivation import dual_axis as derivation
+
+MOTIONS = ("stationary", "revolving", "revolving_spinning")
+REVOLUTION_X = 1.0  # F, amplitude of f(t) [m]
+REVOLUTION_Y = 1.0  # g0, amplitude of g(t) [m]
+SPIN_RATE = 1 / (2 * math.pi)  # θ̇ of revolving_spinning [rad/s]
+PSI = np.array([-1.0, 1.0, 3.0, 5.0]) * np.pi / 4  # vertex angles ψ_j in the body frames [rad]
+
+
+# ---------------------------------------------------------------------------------------------
+# Validation
+# ---------------------------------------------------------------------------------------------
+
+
+def _positive(name, value):
+    """`value` as a float, checked finite and > 0."""
+    value = float(value)
+    if not (math.isfinite(value) and value > 0):
+        raise ValueError(f"`{name}` must be positive, got {value:g}")
+    return value
+
+
+def _nonnegative(name, value):
+    """`value` as a float array, checked finite and ≥ 0."""
+    value = np.asarray(value, dtype=float)
+    if not np.all(np.isfinite(value)) or np.any(value < 0):
+        raise ValueError(f"`{name}` must be non-negative, got {value.tolist()}")
+    return value
+
+
+def _springs(k):
+    """Spring constants as a tuple of four floats (a scalar means four equal springs)."""
+    k = _nonnegative("k", k)
+    if k.ndim == 0:
+        return (float(k),) * 4
+    if k.shape != (4,):
+        raise ValueError(f"`k` must be a scalar or 4 values, got shape {k.shape}")
+    return tuple(k.tolist())
+
+
+def parameters(k=10.0, m=1.0, h=1.0, d=0.3, c=0.0):
+    """Validated parameter vector p = [k1, k2, k3, k4, m, h, d, c], shape (8,)."""
+    k = _springs(k)
+    m, h, d = _positive("m", m), _positive("h", h), _positive("d", d)
+    if d >= h / math.sqrt(2):
+        # The rest length h/√2 − d must be positive: the proof mass must fit in the packaging.
+        raise ValueError(f"`d` must be less than h/√2 = {h / math.sqrt(2):.6g}, got {d:g}")
+    c = float(_nonnegative("c", c))
+    return np.array([*k, m, h, d, c])
+
+
+def _times(t):
+    """Sample times as a 1-D strictly increasing float array of at least two points."""
+    t = np.asarray(t, dtype=float)
+    if t.ndim != 1 or t.size < 2 or not np.all(np.isfinite(t)) or np.any(np.diff(t) <= 0):
+        raise ValueError("`t` must be a 1-D strictly increasing array of at least 2 finite times")
+    return t
+
+
+def _vector3(name, value):
+    """`value` as a float array of shape (3,)."""
+    value = np.asarray(value, dtype=float)
+    if value.shape != (3,) or not np.all(np.isfinite(value)):
+        raise ValueError(f"`{name}` must be 3 finite values, got shape {value.shape}")
+    return value
+
+
+# ---------------------------------------------------------------------------------------------
+# Prescribed packaging motion
+# ---------------------------------------------------------------------------------------------
+
+
+def kinematics(motion, gamma=1.0):
+    """Prescribed motion of the packaging as a function of time.
+
+    Parameters
+    ----------
+    motion : {"stationary", "revolving", "revolving_spinning"}
+    gamma : float
+        Revolution frequency γ [rad/s].
+
+    Returns
+    -------
+    callable
+        ``r(t)`` → tuple of 9 floats ``(f, g, θ, ḟ, ġ, θ̇, f̈, g̈, θ̈)``, scalar `t` only (``math``
+        is ~10× faster than NumPy on scalars, and the integrator calls this at every stage).
+    """
+    if motion not in MOTIONS:
+        raise ValueError(f"`motion` must be one of {', '.join(MOTIONS)}; got {motion!r}")
+    gamma = float(gamma)
+    if not math.isfinite(gamma):
+        raise ValueError(f"`gamma` must be finite, got {gamma}")
+    if motion == "stationary":
+        return lambda t: (0.0,) * 9
+    spin = SPIN_RATE if motion == "revolving_spinning" else 0.0
+    F, G = REVOLUTION_X, REVOLUTION_Y
+
+    def r(t):
+        cs, sn = math.cos(gamma * t), math.sin(gamma * t)
+        return (F * cs, G * sn, spin * t, -F * gamma * sn, G * gamma * cs, spin,
+                -F * gamma**2 * cs, -G * gamma**2 * sn, 0.0)
+
+    return r
+
+
+def _kinematics_array(motion, gamma, t):
+    """The 9 prescribed quantities at times `t`, shape (9,) + shape(t)."""
+    r = kinematics(motion, gamma)
+    t = np.asarray(t, dtype=float)
+    return np.array([r(ti) for ti in t.ravel()]).T.reshape((9,) + t.shape)
+
+
+# ---------------------------------------------------------------------------------------------
+# Right-hand sides
+# ---------------------------------------------------------------------------------------------
+
+
+def _geometry(q, r, h, d):
+    """Vertex offsets and spring vectors, vectorised over springs (axis 1) and states (axes 2…).
+
+    Returns ``rho_a`` (α_j − r_cm), ``rho_b`` (β_j − packaging centre) and ``spring`` (β_j − α_j),
+    each shape (2, 4) + shape(state).
+    """
+    q = np.asarray(q, dtype=float)
+    angle_a = np.add.outer(PSI, r[2] + q[2])
+    angle_b = np.add.outer(PSI, r[2] + np.zeros_like(q[2]))  # θ broadcast to the states' shape
+    rho_a = d * np.array([np.cos(angle_a), np.sin(angle_a)])
+    rho_b = h / math.sqrt(2) * np.array([np.cos(angle_b), np.sin(angle_b)])
+    spring = rho_b - rho_a - np.expand_dims(q[:2], 1)
+    return rho_a, rho_b, spring
+
+
+def numpy_rhs(t, x, p, motion="stationary", gamma=1.0):
+    """Hand-written Newton–Euler right-hand side in NumPy (independent of SymPy).
+
+    Parameters
+    ----------
+    t : float or ndarray, shape (n,)
+        Time [s].
+    x : array_like, shape (6,) or (6, n)
+        State [q1, q2, q3, q̇1, q̇2, q̇3].
+    p : array_like, shape (8,)
+        Parameters [k1, k2, k3, k4, m, h, d, c].
+    motion, gamma
+        Packaging motion, as in :func:`kinematics`.
+
+    Returns
+    -------
+    ndarray, shape like `x`
+        dx/dt.
+    """
+    x = np.asarray(x, dtype=float)
+    if np.ndim(t):
+        r = _kinematics_array(motion, gamma, t)
+    else:
+        r = np.array(kinematics(motion, gamma)(t))
+    return _newton_euler(x, r, np.asarray(p, dtype=float))
+
+
+def _newton_euler(x, r, p):
+    """dx/dt from the spring-damper forces and torques; `r` shape (9,) + shape(state)."""
+    k, (m, h, d, c) = p[:4], p[4:]
+    q, u = x[:3], x[3:]
+    rho_a, rho_b, spring = _geometry(q, r, h, d)
+    ell = np.hypot(spring[0], spring[1])
+    e = spring / ell  # unit vectors from α_j to β_j
+    # Relative vertex velocity β̇ − α̇ = θ̇ ẑ×ρ_b − (θ̇ + q̇3) ẑ×ρ_a − [q̇1, q̇2]  (ḟ, ġ cancel).
+    perp_a, perp_b = np.array([-rho_a[1], rho_a[0]]), np.array([-rho_b[1], rho_b[0]])
+    v_rel = r[5] * perp_b - (r[5] + u[2]) * perp_a - np.expand_dims(u[:2], 1)
+    ell_dot = np.sum(e * v_rel, axis=0)
+    tension = k.reshape((4,) + (1,) * (ell.ndim - 1)) * (ell - (h / math.sqrt(2) - d)) + c * ell_dot
+    force = tension * e  # on each proof-mass vertex, shape (2, 4, …)
+    total = force.sum(axis=1)
+    torque = np.sum(rho_a[0] * force[1] - rho_a[1] * force[0], axis=0)
+    inertia = m * d**2 / 3
+    acc = np.array([total[0] / m - r[6], total[1] / m - r[7], torque / inertia - r[8]])
+    return np.concatenate([u, acc])
+
+
+def make_rhs(motion="stationary", gamma=1.0, backend="generated"):
+    """Right-hand side ``rhs(t, x, p)`` for :func:`scipy.integrate.solve_ivp`.
+
+    Parameters
+    ----------
+    motion, gamma
+        Packaging motion, as in :func:`kinematics`.
+    backend : {"generated", "numpy"}
+        ``generated``: SymPy-lambdified mass matrix and forcing, M(q) q̈ = F solved with
+        :func:`numpy.linalg.solve`; ``numpy``: :func:`numpy_rhs`.
+
+    Returns
+    -------
+    callable
+        ``rhs(t, x, p)`` with `x` shape (6,), `p` shape (8,) → dx/dt, shape (6,).
+    """
+    r_of_t = kinematics(motion, gamma)
+    if backend == "numpy":
+        return lambda t, x, p: _newton_euler(x, np.array(r_of_t(t)), p)
+    if backend != "generated":
+        raise ValueError(f"`backend` must be 'generated' or 'numpy', got {backend!r}")
+    num = derivation.generate_numeric()
+
+    def rhs(t, x, p):
+        # Python floats: the math-module forcing is fastest on them.
+        x, p = np.asarray(x, dtype=float), np.asarray(p, dtype=float).tolist()
+        q, u = x[:3].tolist(), x[3:].tolist()
+        udot = np.linalg.solve(num.mass_matrix(q, p), num.forcing(q, u, r_of_t(t), p))
+        return np.concatenate((x[3:], udot))
+
+    return rhs
+
+
+# ---------------------------------------------------------------------------------------------
+# Simulation
+# ---------------------------------------------------------------------------------------------
+
+
+def _readonly(a):
+    a = np.asarray(a)
+    a.setflags(write=False)
+    return a
+
+
+@dataclass(frozen=True)
+class DualAxisResult:
+    """One dual-axis trajectory and its diagnostics, sampled at `t` (shape (n,)).
+
+    Attributes
+    ----------
+    t : ndarray, shape (n,)
+    q, qdot : ndarray, shape (3, n)
+        Generalized coordinates [m, m, rad] and speeds.
+    packaging : ndarray, shape (3, n)
+        Prescribed f, g [m] and θ [rad].
+    lengths : ndarray, shape (4, n)
+        Spring lengths ℓ_j [m].
+    outside : ndarray of bool, shape (n,)
+        Some proof-mass vertex lies outside the packaging square.
+    spring_collapsed : ndarray of bool, shape (n,)
+        Some spring has length ≤ 0 or has passed through zero length (its vector from α_j to
+        β_j points against the packaging's diagonal, i.e. the spring is inverted).
+    breakdown_time : float or None
+        First sample time at which `outside` or `spring_collapsed` holds; None if never.
+        Checks are made at the samples only: an excursion shorter than the sampling step can
+        be missed.
+    """
+
+    motion: str
+    gamma: float
+    p: np.ndarray  # shape (8,): k1..k4, m, h, d, c
+    t: np.ndarray
+    q: np.ndarray
+    qdot: np.ndarray
+    packaging: np.ndarray
+    lengths: np.ndarray
+    outside: np.ndarray
+    spring_collapsed: np.ndarray
+    breakdown_time: float | None
+    nfev: int
+
+    @property
+    def broken_down(self):
+        """True if the accelerometer leaves its physical range anywhere along the run."""
+        return self.breakdown_time is not None
+
+
+def _diagnostics(q, r, p):
+    """Spring lengths and breakdown flags along a trajectory; `q` (3, n), `r` (9, n)."""
+    h, d = p[5], p[6]
+    rho_a, rho_b, spring = _geometry(q, r, h, d)
+    lengths = np.hypot(spring[0], spring[1])
+    # Vertices relative to the packaging centre, turned into the packaging frame (by −θ).
+    vx, vy = rho_a[0] + q[0], rho_a[1] + q[1]
+    cos_t, sin_t = np.cos(r[2]), np.sin(r[2])
+    x_pkg, y_pkg = cos_t * vx + sin_t * vy, -sin_t * vx + cos_t * vy
+    outside = np.any(np.maximum(np.abs(x_pkg), np.abs(y_pkg)) > h / 2, axis=0)
+    # A spring that passed through zero length points from α_j outwards beyond β_j.
+    along_diagonal = np.sum(spring * rho_b, axis=0)
+    collapsed = np.any((lengths <= 0) | (along_diagonal <= 0), axis=0)
+    return lengths, outside, collapsed
+
+
+def simulate(motion, t, q0=(0, 0, 0), qdot0=(0, 0, 0), gamma=1.0, k=10.0, m=1.0, h=1.0, d=0.3,
+             c=0.0, rtol=1e-10, atol=1e-12):
+    """Integrate the dual-axis equations of motion with DOP853.
+
+    Parameters
+    ----------
+    motion : {"stationary", "revolving", "revolving_spinning"}
+        Packaging motion (module docstring).
+    t : array_like, shape (n,)
+        Strictly increasing sample times [s]; the run spans [t[0], t[-1]].
+    q0, qdot0 : array_like, shape (3,)
+        Initial coordinates [m, m, rad] and speeds relative to the packaging.
+    gamma : float
+        Revolution frequency γ [rad/s] (unused when stationary).
+    k : float or array_like, shape (4,)
+        Spring constants [N/m].
+    m, h, d, c : float
+        Proof mass [kg], packaging width [m], proof-mass centre-to-vertex distance [m],
+        damping coefficient of each spring [N s/m].
+    rtol, atol : float
+        Tolerances of :func:`scipy.integrate.solve_ivp`.
+
+    Returns
+    -------
+    DualAxisResult
+
+    Raises
+    ------
+    ValueError
+        On an invalid argument (the message names it).
+    RuntimeError
+        If the integrator fails; no truncated trajectory is ever returned.
+    """
+    p = parameters(k, m, h, d, c)
+    t = _times(t)
+    x0 = np.concatenate([_vector3("q0", q0), _vector3("qdot0", qdot0)])
+    rtol, atol = _positive("rtol", rtol), _positive("atol", atol)
+    rhs = make_rhs(motion, gamma)  # validates motion and gamma
+    case = f"motion {motion!r} (gamma={gamma:g})"
+    try:
+        sol = solve_ivp(rhs, (t[0], t[-1]), x0, method="DOP853", t_eval=t, args=(p,),
+                        rtol=rtol, atol=atol)
+    except ZeroDivisionError as exc:  # the math-module code divides by ℓ_j: a spring of length 0
+        raise RuntimeError(f"solve_ivp failed for {case}: a spring length reached zero") from exc
+    if not sol.success or sol.y.shape != (6, t.size):
+        raise RuntimeError(f"solve_ivp failed for {case}: {sol.message}")
+    r = _kinematics_array(motion, gamma, t)
+    lengths, outside, collapsed = _diagnostics(sol.y[:3], r, p)
+    broken = np.flatnonzero(outside | collapsed)
+    return DualAxisResult(
+        motion=motion,
+        gamma=float(gamma),
+        p=_readonly(p),
+        t=_readonly(t),
+        q=_readonly(sol.y[:3]),
+        qdot=_readonly(sol.y[3:]),
+        packaging=_readonly(r[:3]),
+        lengths=_readonly(lengths),
+        outside=_readonly(outside),
+        spring_collapsed=_readonly(collapsed),
+        breakdown_time=float(t[broken[0]]) if broken.size else None,
+        nfev=int(sol.nfev),
+    )
+
+
+def energy(result):
+    """Mechanical energy T + U of a run with stationary packaging.
+
+    Parameters
+    ----------
+    result : DualAxisResult
+        From ``simulate("stationary", ...)``; with a moving packaging T + U is not conserved
+        (the packaging does work), so other motions are refused.
+
+    Returns
+    -------
+    ndarray, shape (n,)
+        ½ m (q̇1² + q̇2²) + ½ I q̇3² + ½ Σ k_j (ℓ_j − ℓ0)²  [J].
+    """
+    if result.motion != "stationary":
+        raise ValueError(f"`result` must come from a stationary run, got motion {result.motion!r}")
+    k, (m, h, d, _) = result.p[:4], result.p[4:]
+    u1, u2, u3 = result.qdot
+    kinetic = 0.5 * m * (u1**2 + u2**2) + 0.5 * (m * d**2 / 3) * u3**2
+    potential = 0.5 * np.sum(k[:, None] * (result.lengths - (h / math.sqrt(2) - d)) ** 2, axis=0)
+    return kinetic + potential
+
+
+def natural_frequencies(k=10.0, m=1.0, h=1.0, d=0.3):
+    """Angular natural frequencies of the model linearised at rest (stationary packaging).
+
+    Solves K v = ω² M v with M the mass matrix and K the Hessian of U at q = 0, both from the
+    SymPy derivation.  For equal springs the answer is √(2k/m) twice (translation: two springs
+    along each diagonal, Σ k e eᵀ = 2k·1) and 0 (rotation: the springs are radial and
+    unstressed at rest, so the restoring torque is cubic in q3); see
+    ``derivation.dual_axis.stiffness_at_rest`` for the hand calculation.
+
+    Parameters
+    ----------
+    k : float or array_like, shape (4,)
+        Spring constants [N/m].
+    m, h, d : float
+        Proof mass [kg], packaging width [m], centre-to-vertex distance [m].
+
+    Returns
+    -------
+    ndarray, shape (3,)
+        ω [rad/s], ascending.
+    """
+    p = parameters(k, m, h, d, 0.0)
+    K = np.array(_stiffness_function()(p), dtype=float)
+    M = derivation.generate_numeric().mass_matrix([0.0, 0.0, 0.0], p.tolist())
+    lam = eigh(K, M, eigvals_only=True)
+    # Round-off can make the zero eigenvalue slightly negative; anything larger is a real error.
+    scale = np.max(np.abs(lam))
+    if np.any(lam < -1e-12 * scale):
+        raise RuntimeError(f"negative stiffness eigenvalue at rest: {lam}")
+    return np.sqrt(np.clip(lam, 0.0, None))
+
+
+@functools.lru_cache(maxsize=None)
+def _stiffness_function():
+    """Lambdified Hessian of U at rest, built on first use: ``K(p)`` → shape (3, 3)."""
+    return sm.lambdify([derivation.P], derivation.stiffness_at_rest())

@@ -1,0 +1,236 @@
+"""Numerical checks of the dual-axis model (mems_accel.dual_axis)."""
+
+import dataclasses
+import math
+
+import numpy as np
+import pytest
+import sympy as sm
+
+from mems_accel import dual_axis as da
+from mems_accel.derivation import dual_axis as derivation
+
+SEED = dict(k=10.0, m=1.0, h=1.0, d=0.3)  # seed §2.3.1 [N/m, kg, m, m]
+T8 = np.linspace(0.0, 8.0, 801)  # figure 9 span [s]
+T20 = np.linspace(0.0, 20.0, 2001)  # figures 10–12 span [s]
+
+
+def _state_diff(a, b):
+    return np.max(np.abs(np.vstack([a.q, a.qdot]) - np.vstack([b.q, b.qdot])))
+
+
+# --- linearisation ----------------------------------------------------------------------------
+
+
+@pytest.mark.parametrize("k, m", [(10.0, 1.0), (3.0, 2.0), (25.0, 0.5)])
+def test_natural_frequencies_equal_springs(k, m):
+    # Hand: K = Σ k e_j e_jᵀ = 2k·1 in translation, 0 in rotation; M = diag(m, m, m d²/3).
+    expected = [0.0, math.sqrt(2 * k / m), math.sqrt(2 * k / m)]
+    np.testing.assert_allclose(da.natural_frequencies(k=k, m=m), expected, rtol=1e-12, atol=1e-12)
+
+
+def test_natural_frequencies_unequal_springs():
+    # Hand: K_trans = ½[[S, s], [s, S]], S = Σk = 10, s = −k1 + k2 − k3 + k4 = 2, so
+    # ω² = (S ∓ s)/(2m) = 4 and 6 for m = 1.
+    omega = da.natural_frequencies(k=[1.0, 2.0, 3.0, 4.0], m=1.0)
+    np.testing.assert_allclose(omega, [0.0, 2.0, math.sqrt(6.0)], rtol=1e-12, atol=1e-12)
+
+
+def test_seed_frequency_is_sqrt20_rad_per_s_not_sqrt10_hz():
+    omega = da.natural_frequencies(**SEED)
+    assert omega[1] == pytest.approx(math.sqrt(20.0), rel=1e-12)
+    assert omega[1] != pytest.approx(2 * math.pi * math.sqrt(10.0), rel=1e-3)
+
+
+# --- right-hand sides -------------------------------------------------------------------------
+
+
+def _random_case(rng):
+    p = da.parameters(k=rng.uniform(1, 20, 4), m=rng.uniform(0.5, 2), h=1.0,
+                      d=rng.uniform(0.1, 0.6), c=rng.uniform(0, 2))
+    x = np.concatenate([rng.uniform(-0.2, 0.2, 3), rng.normal(size=3)])
+    return p, x, rng.uniform(0, 20), rng.uniform(0.2, 5)
+
+
+@pytest.mark.parametrize("motion", da.MOTIONS)
+def test_generated_rhs_matches_numpy_rhs(motion):
+    rng = np.random.default_rng(7)
+    for _ in range(20):
+        p, x, t, gamma = _random_case(rng)
+        generated = da.make_rhs(motion, gamma)(t, x, p)
+        hand = da.numpy_rhs(t, x, p, motion=motion, gamma=gamma)
+        assert np.max(np.abs(generated - hand)) <= 1e-12 * np.max(np.abs(hand))
+
+
+def test_numpy_rhs_is_vectorised_over_states():
+    rng = np.random.default_rng(3)
+    p = da.parameters(k=[9.0, 10.0, 11.0, 12.0], c=0.2)
+    x = np.vstack([rng.uniform(-0.1, 0.1, (3, 5)), rng.normal(size=(3, 5))])
+    t = rng.uniform(0, 5, 5)
+    motion = dict(motion="revolving_spinning", gamma=2.0)
+    columns = np.column_stack([da.numpy_rhs(t[i], x[:, i], p, **motion) for i in range(5)])
+    np.testing.assert_allclose(da.numpy_rhs(t, x, p, **motion), columns, rtol=1e-14, atol=1e-14)
+
+
+def test_kinematics_match_sympy_derivatives():
+    tt, gamma = sm.Symbol("t"), 1.7
+    exprs = (sm.cos(gamma * tt), sm.sin(gamma * tt), tt / (2 * sm.pi))  # F = g0 = 1, θ = t/(2π)
+    series = [*exprs, *(e.diff(tt) for e in exprs), *(e.diff(tt, 2) for e in exprs)]
+    r = da.kinematics("revolving_spinning", gamma)
+    for t in (0.0, 0.4, 3.3):
+        expected = [float(e.subs(tt, t)) for e in series]
+        np.testing.assert_allclose(r(t), expected, rtol=1e-14, atol=1e-15)
+    assert da.kinematics("revolving", gamma)(0.4)[2::3] == (0.0, 0.0, 0.0)
+    assert da.kinematics("stationary")(0.4) == (0.0,) * 9
+
+
+def test_rest_is_an_equilibrium():
+    p = da.parameters(**SEED)
+    np.testing.assert_allclose(da.make_rhs("stationary")(0.0, np.zeros(6), p), 0.0, atol=1e-15)
+
+
+# --- simulation -------------------------------------------------------------------------------
+
+
+@pytest.fixture(scope="module")
+def stationary_run():
+    return da.simulate("stationary", T8, q0=(0.1, -0.05, 0.2), **SEED)
+
+
+def test_result_shapes_and_readonly(stationary_run):
+    r = stationary_run
+    assert r.q.shape == r.qdot.shape == r.packaging.shape == (3, T8.size)
+    assert r.lengths.shape == (4, T8.size)
+    assert r.outside.shape == r.spring_collapsed.shape == (T8.size,)
+    np.testing.assert_array_equal(r.q[:, 0], [0.1, -0.05, 0.2])
+    with pytest.raises(dataclasses.FrozenInstanceError):
+        r.q = None
+    with pytest.raises(ValueError):
+        r.q[0, 0] = 1.0
+
+
+def test_lengths_match_generated_lengths(stationary_run):
+    r = stationary_run
+    num = derivation.generate_numeric()
+    generated = np.array(num.lengths(r.q, np.zeros((9, r.t.size)), r.p.tolist()))
+    np.testing.assert_allclose(r.lengths, generated, rtol=1e-13)
+
+
+def test_energy_conserved_with_stationary_packaging(stationary_run):
+    E = da.energy(stationary_run)
+    assert np.max(np.abs(E - E[0])) / E[0] <= 1e-9
+    run, num = stationary_run, derivation.generate_numeric()
+    np.testing.assert_allclose(E, num.energy(run.q, run.qdot, run.p.tolist()), rtol=1e-12)
+
+
+def test_energy_refuses_moving_packaging():
+    run = da.simulate("revolving", np.linspace(0, 0.1, 3))
+    with pytest.raises(ValueError, match="`result`"):
+        da.energy(run)
+
+
+def test_damped_energy_decays_monotonically():
+    run = da.simulate("stationary", T8, q0=(0.1, -0.05, 0.2), c=0.5, **SEED)
+    E = da.energy(run)
+    assert np.all(np.diff(E) <= 1e-12 * E[0])
+    assert E[-1] < 0.1 * E[0]
+
+
+def test_tolerance_halving_changes_states_by_at_most_1e_8():
+    coarse = da.simulate("revolving", T20, **SEED)
+    fine = da.simulate("revolving", T20, rtol=5e-11, atol=5e-13, **SEED)
+    assert _state_diff(coarse, fine) <= 1e-8
+
+
+def test_horizontal_release_stays_horizontal():
+    # Mirror symmetry about the x-axis (springs 1↔2, 3↔4) keeps q2 = q3 = 0 (seed figure 9).
+    run = da.simulate("stationary", T8, q0=(0.15, 0.0, 0.0), **SEED)
+    assert np.max(np.abs(run.q[1:])) <= 1e-12 and np.max(np.abs(run.qdot[1:])) <= 1e-12
+    assert run.q[0].min() < -0.1  # it does oscillate through the centre
+
+
+def test_small_stationary_oscillation_is_not_flagged():
+    run = da.simulate("stationary", T8, q0=(0.01, 0.01, 0.01), **SEED)
+    assert not run.broken_down and not run.outside.any() and not run.spring_collapsed.any()
+
+
+def test_gentle_revolution_is_not_flagged():
+    assert not da.simulate("revolving", T20, gamma=1.0, **SEED).broken_down
+
+
+def _vertices_in_packaging_frame(run, i):
+    """Proof-mass vertices at sample i, computed from scratch, in packaging coordinates."""
+    th = run.packaging[2, i]
+    q1, q2, q3 = run.q[:, i]
+    angles = th + q3 + np.pi / 4 * np.array([-1, 1, 3, 5])
+    # vertex − packaging centre, then turned by −θ
+    X, Y = q1 + SEED["d"] * np.cos(angles), q2 + SEED["d"] * np.sin(angles)
+    return np.cos(th) * X + np.sin(th) * Y, -np.sin(th) * X + np.cos(th) * Y
+
+
+def test_fast_revolving_spinning_breaks_down():
+    run = da.simulate("revolving_spinning", T20, gamma=5.0, **SEED)
+    assert run.broken_down
+    i = int(np.searchsorted(run.t, run.breakdown_time))
+    x, y = _vertices_in_packaging_frame(run, i)
+    assert np.max(np.maximum(np.abs(x), np.abs(y))) > 0.5  # really outside at the flagged time
+    x, y = _vertices_in_packaging_frame(run, i - 1)
+    assert np.max(np.maximum(np.abs(x), np.abs(y))) <= 0.5  # and inside just before
+    # Hand bound: the packaging accelerates at γ²F = 25 m/s² towards the origin and the springs
+    # resist, so q1 ≤ ½·25·t²; the vertex at d/√2 = 0.212 m reaches h/2 = 0.5 m no sooner than
+    # t* = √(2·0.288/25) ≈ 0.152 s.  The springs (2k·q1 ≈ 6 N ≪ 25 N) delay it only a little.
+    t_star = math.sqrt(2 * (0.5 - 0.3 / math.sqrt(2)) / 25)
+    assert t_star <= run.breakdown_time <= 1.5 * t_star
+    assert np.max(np.hypot(run.q[0], run.q[1])) > 1.0  # it ends far outside (seed figure 13)
+
+
+def test_inverted_spring_is_flagged():
+    # q = (0.3, 0.3): vertex 2 at (0.512, 0.512) lies beyond the packaging corner (0.5, 0.5).
+    run = da.simulate("stationary", np.linspace(0, 0.01, 3), q0=(0.3, 0.3, 0.0), **SEED)
+    assert run.spring_collapsed[0] and run.outside[0] and run.breakdown_time == 0.0
+
+
+# --- validation and failure ---------------------------------------------------------------------
+
+
+@pytest.mark.parametrize(
+    "kwargs, name",
+    [
+        (dict(m=-1.0), "m"),
+        (dict(h=0.0), "h"),
+        (dict(d=-0.1), "d"),
+        (dict(d=0.75), "d"),  # ≥ h/√2 ≈ 0.707
+        (dict(k=-1.0), "k"),
+        (dict(k=[1.0, 2.0, 3.0]), "k"),
+        (dict(c=-0.1), "c"),
+        (dict(motion="spinning"), "motion"),
+        (dict(t=[0.0, 1.0, 1.0]), "t"),
+        (dict(t=[[0.0, 1.0]]), "t"),
+        (dict(q0=(0.0, 0.0)), "q0"),
+        (dict(qdot0=(0.0, 0.0, 0.0, 0.0)), "qdot0"),
+        (dict(rtol=0.0), "rtol"),
+    ],
+)
+def test_invalid_arguments_are_named(kwargs, name):
+    args = dict(motion="stationary", t=[0.0, 1.0]) | kwargs
+    with pytest.raises(ValueError, match=f"`{name}`"):
+        da.simulate(**args)
+
+
+def test_unknown_motion_lists_the_valid_ones():
+    with pytest.raises(ValueError, match="stationary, revolving, revolving_spinning"):
+        da.simulate("spinning", [0.0, 1.0])
+
+
+def test_message_shows_the_bad_value():
+    with pytest.raises(ValueError, match=r"`m` must be positive, got -1"):
+        da.simulate("stationary", [0.0, 1.0], m=-1)
+
+
+def test_integrator_failure_raises(monkeypatch):
+    class Failed:
+        success, message = False, "Required step size is less than spacing between numbers."
+
+    monkeypatch.setattr(da, "solve_ivp", lambda *args, **kwargs: Failed())
+    with pytest.raises(RuntimeError, match="revolving_spinning.*step size"):
+        da.simulate("revolving_spinning", T8, gamma=5.0)

@@ -1,0 +1,138 @@
+"""Symbolic checks of the dual-axis derivation (mems_accel.derivation.dual_axis)."""
+
+import math
+
+import numpy as np
+import pytest
+import sympy as sm
+
+from mems_accel.derivation import dual_axis as da
+
+REST_LENGTH = sm.Symbol("ell0", positive=True)
+
+
+def _at_rest(expr):
+    """`expr` (plain symbols) at q = q̇ = q̈ = 0 with the packaging at rest in the origin.
+
+    h is written √2 (d + ℓ0) with ℓ0 > 0 so that SymPy knows the rest length is positive.
+    """
+    zero = dict.fromkeys(da.Q + da.U_ + da.UDOT + da.R, 0)
+    return da.to_plain(expr).xreplace(zero).subs(da.h, sm.sqrt(2) * (da.d + REST_LENGTH))
+
+
+def test_derivation_is_cached():
+    assert da.derive() is da.derive()
+    assert da.generate_numeric() is da.generate_numeric()
+
+
+def test_equations_vanish_at_rest_with_stationary_packaging():
+    eqs = _at_rest(da.derive().equations)
+    assert eqs.applyfunc(sm.cancel) == sm.zeros(3, 1)
+
+
+def test_mass_matrix_is_diag_m_m_inertia():
+    M = da.derive().mass_matrix
+    expected = sm.diag(da.m, da.m, da.m * da.d**2 / 3)
+    assert (M - expected).applyfunc(sm.simplify) == sm.zeros(3, 3)
+    # The coordinates are inertial-axis translations, so M depends on no state or motion.
+    assert not M.has(*da.q, *da.u, da.f, da.g, da.theta)
+
+
+def test_forcing_is_free_of_accelerations():
+    der = da.derive()
+    assert not der.forcing.has(*da.udot)
+    # equations = M q̈ − forcing, term by term.
+    rebuilt = der.mass_matrix * sm.Matrix(da.udot) - der.forcing
+    diff = da.to_plain(der.equations - rebuilt)
+    assert diff.applyfunc(sm.expand) == sm.zeros(3, 1)
+
+
+def test_vertices_lie_at_d_and_h_over_sqrt2():
+    der = da.derive()
+    centre = sm.Matrix([da.f, da.g])
+    for a, b in zip(der.alpha, der.beta):
+        assert sm.fu(da.to_plain((a - der.r_cm).dot(a - der.r_cm))) == da.d**2
+        assert sm.fu(da.to_plain((b - centre).dot(b - centre))) == da.h**2 / 2
+
+
+def test_spring_lengths_at_rest_equal_rest_length():
+    for ell in da.derive().ell:
+        assert sm.cancel(_at_rest(ell) - REST_LENGTH) == 0
+
+
+def test_stiffness_at_rest_matches_hand_calculation():
+    # By hand: Σ k_j e_j e_jᵀ with e_j = (cos ψ_j, sin ψ_j), ψ = −π/4, π/4, 3π/4, 5π/4, so
+    # e_x² = e_y² = ½ and e_x e_y = −½, ½, −½, ½; nothing in rotation (radial, unstressed springs).
+    k1, k2, k3, k4 = da.k
+    total, skew = (k1 + k2 + k3 + k4) / 2, (-k1 + k2 - k3 + k4) / 2
+    expected = sm.Matrix([[total, skew, 0], [skew, total, 0], [0, 0, 0]])
+    assert (da.stiffness_at_rest() - expected).applyfunc(sm.simplify) == sm.zeros(3, 3)
+
+
+def test_rotation_potential_is_quartic():
+    # By hand: with q1 = q2 = 0 and R = h/√2, ℓ² = R² + d² − 2Rd cos q3 = ℓ0² + 2Rd(1 − cos q3),
+    # so ℓ − ℓ0 ≈ R d q3²/(2ℓ0) and U ≈ Σk/2 (R d/(2ℓ0))² q3⁴: no quadratic (linear-force) term.
+    # Exact rationals (d = 3/10, ℓ0 = 2/5, k = 1..4) keep the derivatives cheap.
+    phi = sm.Symbol("phi")
+    d, ell0, ks = sm.Rational(3, 10), sm.Rational(2, 5), (1, 2, 3, 4)
+    values = {**dict(zip(da.k, ks)), da.d: d, REST_LENGTH: ell0}
+    U = sm.fu(_at_rest(da.derive().U.subs(da.q[2], phi)).subs(values))  # collapses to cos(phi)
+    derivatives = [U.diff(phi, n).subs(phi, 0) for n in range(1, 5)]
+    assert derivatives[:3] == [0, 0, 0]
+    R = d + ell0
+    assert derivatives[3] == 24 * sum(ks) / sm.Integer(2) * (R * d / (2 * ell0)) ** 2
+
+
+def test_seed_vertex_forms_equal_derived_vertices():
+    seed_alpha, seed_beta = da._seed_vertex_forms()
+    der = da.derive()
+    for x, y in zip(seed_alpha + seed_beta, der.alpha + der.beta):
+        assert sm.expand(sm.expand_trig(x - y)) == sm.zeros(2, 1)
+
+
+def test_lagrange_matches_newton_euler_on_random_states():
+    assert da.check_newton_euler(n_states=30, seed=1) <= 1e-12
+
+
+def test_dissipation_is_quadratic_in_length_rates():
+    # F = Σ c/2 ℓ̇_j²: for the stationary packaging and q = 0, moving only q̇1 = v gives
+    # ℓ̇_j = ∂ℓ_j/∂q1 v = ∓v/√2 for every spring (each diagonal at 45°),
+    # so F = 4 · c/2 · v²/2 = c v².
+    v = sm.Symbol("v")
+    state = {**dict.fromkeys(da.Q + da.R + da.UDOT, 0), da.U_[0]: v, da.U_[1]: 0, da.U_[2]: 0}
+    F = da.to_plain(da.derive().F).xreplace(state).subs(da.h, sm.sqrt(2) * (da.d + REST_LENGTH))
+    assert sm.simplify(F - da.c * v**2) == 0
+
+
+@pytest.mark.slow  # ≈ 3 s of SymPy
+def test_seed_errata_all_pass_and_are_well_formed():
+    errata = da.seed_errata()
+    ids = [e["id"] for e in errata]
+    assert len(ids) == len(set(ids))
+    expected = {"eq20-d3", "eq20-square", "eq21", "eq13-14", "eq22", "eq17", "fig5", "omega0",
+                "theta"}
+    assert expected <= set(ids)
+    for e in errata:
+        assert set(e) == {"id", "equation", "seed", "corrected", "check", "passed"}
+        for key in ("equation", "seed", "corrected", "check"):
+            assert isinstance(e[key], str) and e[key], (e["id"], key)
+        assert e["passed"] is True, e["id"]
+    by_id = {e["id"]: e for e in errata}
+    assert r"\dot{\ell}_{j}" in by_id["eq21"]["corrected"]
+    assert "d^3" in by_id["eq20-d3"]["seed"] and "d^{2}" in by_id["eq20-d3"]["corrected"]
+
+
+def test_square_inertia_by_integration():
+    # Homogeneous square of side a about its centre: m a²/6; half-diagonal d means a = √2 d.
+    assert sm.simplify(da._square_inertia(da.d) - da.m * (sm.sqrt(2) * da.d) ** 2 / 6) == 0
+
+
+def test_generated_energy_and_lengths_at_rest():
+    num = da.generate_numeric()
+    p = [10.0, 10.0, 10.0, 10.0, 1.0, 1.0, 0.3, 0.0]
+    assert num.energy([0.0] * 3, [0.0] * 3, p) == pytest.approx(0.0, abs=1e-15)
+    # Kinetic energy alone: ½ m v² + ½ (m d²/3) ω².
+    kinetic = 0.5 * 1.0 * (1.0 + 4.0) + 0.5 * (0.3**2 / 3) * 9.0
+    assert num.energy([0.0] * 3, [1.0, 2.0, 3.0], p) == pytest.approx(kinetic, rel=1e-14)
+    lengths = num.lengths([0.0] * 3, [0.0] * 9, p)
+    np.testing.assert_allclose(lengths, 1 / math.sqrt(2) - 0.3, rtol=1e-14)
