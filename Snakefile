@@ -4,8 +4,7 @@
 # Rules live in rules/, grouped by stage; paths come from mems_accel.paths.
 
 include: "rules/common.smk"
-include: "rules/single_axis.smk"
-include: "rules/linearity.smk"
+include: "rules/notebooks.smk"
 include: "rules/report.smk"
 
 

@@ -25,3 +25,21 @@ linearity:
   E_map_max: 0.3            # the (ζ, E) map spans E ∈ (0, E_map_max]
   n_E: 150
   rtol: 1.0e-9              # verification tolerance; the build fails above it
+
+dual_axis:
+  k: 10.0                   # spring constants k_j [N/m], one value or four
+  m: 1.0                    # proof mass [kg]
+  h: 1.0                    # packaging width [m]
+  d: 0.3                    # proof-mass centre-to-vertex distance [m]
+  rtol: 1.0e-10             # solve_ivp tolerances
+  atol: 1.0e-12
+  n_t: 4001
+  energy_drift_target: 1.0e-9
+  tolerance_target: 1.0e-8
+  stationary:
+    t_end: 8.0
+    q0: [[0.1, 0.0, 0.0], [0.0, 0.1, 0.0], [0.1, 0.1, 0.0], [-0.08, 0.05, 0.0], [0.05, -0.1, 0.3]]
+  revolving: {gamma: 1.0, t_end: 20.0}
+  revolving_spinning: {gammas: [1.0, 5.0], t_end: 20.0}
+  damped: {c: [0.0, 0.2, 1.0], q0: [0.1, 0.05, 0.3], t_end: 20.0}
+  animation: {gamma: 5.0, frames: 80, fps: 10, snapshot_time: 2.0}

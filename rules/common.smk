@@ -52,3 +52,4 @@ def nb_spec(name):
 
 
 NOTEBOOK_SHELL = PYTHON + " -m mems_accel.notebook {params.name} --spec {params.spec:q} 2> >(tee {log} >&2)"
+

@@ -59,10 +59,20 @@ def validate(data, schema=None, source="config"):
     data = _with_defaults(data, schema)
     validator = jsonschema.Draft202012Validator(schema)
     errors = sorted(validator.iter_errors(data), key=lambda e: list(map(str, e.absolute_path)))
-    if errors:
-        lines = [f"  `{_key(e)}`: {e.message} (rule: {e.validator})" for e in errors]
+    lines = [f"  `{_key(e)}`: {e.message} (rule: {e.validator})" for e in errors]
+    if not errors:
+        lines = [f"  `{key}`: {message}" for key, message in _relations(data)]
+    if lines:
         raise ConfigError(f"{source} is invalid:\n" + "\n".join(lines))
     return data
+
+
+def _relations(data):
+    """Rules between keys, which a JSON schema cannot state; yields (key, message)."""
+    dual = data.get("dual_axis", {})
+    if dual and not dual["d"] < dual["h"] / 2**0.5:
+        yield "dual_axis.d", (f"{dual['d']} must be below h/√2 = {dual['h'] / 2**0.5:.4g}, "
+                              "or the springs have no room (rest length h/√2 − d ≤ 0)")
 
 
 def load(path=paths.CONFIG):

@@ -430,3 +430,32 @@ def natural_frequencies(k=10.0, m=1.0, h=1.0, d=0.3):
 def _stiffness_function():
     """Lambdified Hessian of U at rest, built on first use: ``K(p)`` → shape (3, 3)."""
     return sm.lambdify([derivation.P], derivation.stiffness_at_rest())
+
+
+def vertices_at(q, packaging=(0.0, 0.0, 0.0), h=1.0, d=0.3):
+    """Proof-mass and packaging vertices for coordinates `q` (shape (3,)) and packaging pose.
+
+    Parameters
+    ----------
+    q : array_like, shape (3,)
+        q₁, q₂ [m] and q₃ [rad].
+    packaging : array_like, shape (3,)
+        The packaging's centre f, g [m] and orientation θ [rad].
+
+    Returns
+    -------
+    alpha, beta : ndarray, shape (2, 4)
+        α_j and β_j of seed eq (16)–(19) [m]; spring j joins alpha[:, j] to beta[:, j].
+    """
+    q = _vector3("q", q)
+    f, g, theta = _vector3("packaging", packaging)
+    r = np.zeros(9)
+    r[2] = theta
+    rho_a, rho_b, _ = _geometry(q, r, h, d)
+    centre = np.array([f, g])
+    return (centre + q[:2])[:, None] + rho_a, centre[:, None] + rho_b
+
+
+def vertices(result, index):
+    """:func:`vertices_at` for sample `index` of a :class:`DualAxisResult`."""
+    return vertices_at(result.q[:, index], result.packaging[:, index], h=result.p[5], d=result.p[6])

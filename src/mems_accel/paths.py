@@ -100,9 +100,35 @@ NOTEBOOK_IO = {
             code=("linearity.py", "derivation/linearity.py"),
         ),
         NotebookIO(
+            name="dual_axis_derivation",
+            config=("dual_axis",),
+            output=_results("dual_axis_derivation", "equations.json", "numbers.json", "errata.json"),
+            code=("derivation/dual_axis.py", "dual_axis.py"),
+        ),
+        NotebookIO(
+            name="dual_axis_simulation",
+            config=("dual_axis",),
+            output={
+                **_results("dual_axis_simulation", "numbers.json", "runs.csv"),
+                **_figures("dual_axis_stationary.png", "dual_axis_revolving.png",
+                           "dual_axis_revolving_spinning_slow.png", "dual_axis_revolving_spinning_fast.png",
+                           "dual_axis_damped.png"),
+            },
+            code=("derivation/dual_axis.py", "dual_axis.py", "plotting.py"),
+        ),
+        NotebookIO(
+            name="dual_axis_animation",
+            config=("dual_axis",),
+            output={
+                **_results("dual_axis_animation", "numbers.json"),
+                **_figures("dual_axis_snapshot.png", "dual_axis_animation.gif"),
+            },
+            code=("derivation/dual_axis.py", "dual_axis.py", "schematics.py"),
+        ),
+        NotebookIO(
             name="schematics",
-            config=("single_axis",),
-            output=_figures("single_axis_schematic.png"),
+            config=("dual_axis",),
+            output=_figures("single_axis_schematic.png", "dual_axis_schematic.png"),
             code=("schematics.py",),
         ),
     ]

@@ -48,3 +48,32 @@ def _dimension(ax, x0, x1, y, label):
     ax.annotate(label, (0.5 * (x0 + x1), y + 0.04), ha="center", fontsize=9)
 
 
+
+
+def spring_path(a, b, turns=5, amplitude=0.025):
+    """Zig-zag from point `a` to point `b` (each shape (2,)), for drawing a spring."""
+    a, b = np.asarray(a, float), np.asarray(b, float)
+    length = np.hypot(*(b - a))
+    if length == 0:
+        return np.array([a[0], b[0]]), np.array([a[1], b[1]])
+    xs, ys = zigzag(0.0, length, 0.0, turns=turns, amplitude=amplitude)
+    direction = (b - a) / length
+    normal = np.array([-direction[1], direction[0]])
+    points = a[:, None] + direction[:, None] * xs + normal[:, None] * ys
+    return points[0], points[1]
+
+
+def dual_axis(ax, alpha, beta, centre=None, broken=False):
+    """Packaging (square through β_j), proof mass (square through α_j) and the four springs.
+
+    `alpha`, `beta` are shape (2, 4), from :func:`mems_accel.dual_axis.vertices`; a `broken`
+    state (proof mass outside, spring inverted) is drawn in red.
+    """
+    mass_color = "C3" if broken else "C0"
+    artists = [ax.fill(*beta, facecolor="0.92", edgecolor="0.35", lw=1.2)[0],
+               ax.fill(*alpha, facecolor=mass_color, alpha=0.55, edgecolor=mass_color, lw=1.0)[0]]
+    for j in range(4):
+        artists += ax.plot(*spring_path(alpha[:, j], beta[:, j]), color="C2", lw=0.8)
+    if centre is not None:
+        artists += ax.plot(*centre, "k+", ms=6)
+    return artists

@@ -578,3 +578,41 @@ def seed_errata():
         _erratum_omega0(),
         _erratum_theta(),
     ]
+
+
+def report_equations():
+    """LaTeX of the dual-axis equations the report prints, keyed by name.
+
+    The spring lengths make the full equations of motion pages long, so they are printed with
+    U and ℱ kept as functions: the Euler–Lagrange step on the full T, with U and ℱ given above.
+    """
+    d_ = derive()
+    j, psi = sm.symbols("j psi_j")
+    centre = sm.Matrix([f, g])
+    alpha_j = position_of_centre() + d * _unit(theta + q[2] + psi)
+    beta_j = centre + h / sm.sqrt(2) * _unit(theta + psi)
+    ell_j = sm.Function(r"\ell_j")(t)
+    k_j = sm.Symbol("k_j")
+    U_f = sm.Function("U")(*q)
+    F_f = sm.Function(r"\mathcal{F}")(*u)
+    eqs = euler_lagrange(d_.T, U_f, F_f)
+    K = stiffness_at_rest()
+    M = d_.mass_matrix
+    equal = {kj: sm.Symbol("k", positive=True) for kj in k}
+    omega2 = sorted(set((M.inv() * K).subs(equal).eigenvals()), key=sm.default_sort_key)
+    return {
+        "r_cm": r"\underline{r}_{cm} = " + latex(position_of_centre()),
+        "alpha": r"\underline{\alpha}_j = " + latex(alpha_j),
+        "beta": r"\underline{\beta}_j = " + latex(beta_j),
+        "psi": r"\psi_j \in \left\{" + ", ".join(sm.latex(p) for p in PSI) + r"\right\}",
+        "ell": r"\ell_j = \left\| \underline{\alpha}_j - \underline{\beta}_j \right\| = "
+        + latex(sm.sqrt((alpha_j - beta_j).dot(alpha_j - beta_j))),
+        "kinetic": "T = " + latex(sm.expand(d_.T)),
+        "potential": r"U = \frac{1}{2}\sum_{j=1}^{4} " + sm.latex(k_j * (ell_j.func(sm.Symbol("")) - ELL0) ** 2)
+        .replace(r"{\left( \right)}", ""),
+        "dissipation": r"\mathcal{F} = \sum_{j=1}^{4} " + sm.latex(c / 2 * sm.Symbol(r"\dot{\ell}_j") ** 2),
+        **{f"eom_{i + 1}": latex(sm.expand(eqs[i])) + " = 0" for i in range(3)},
+        "mass_matrix": "M = " + sm.latex(M),
+        "stiffness": r"K = \left.\frac{\partial^2 U}{\partial q_i \partial q_k}\right|_{q=0} = " + sm.latex(K),
+        "omega_squared": r"\omega^2 \in \left\{" + ", ".join(sm.latex(w) for w in omega2) + r"\right\}",
+    }

@@ -1,7 +1,9 @@
-# Single-axis accelerometer: derivation, sinusoidal and polynomial forcing, schematic.
-# Each step is a notebook; NOTEBOOK_IO in mems_accel.paths says what it reads and writes.
+# One rule per notebook, named after it: single axis (derivation, sinusoidal, polynomial),
+# linearity, dual axis (derivation, simulation, animation) and the model drawings.
+# mems_accel.paths.NOTEBOOK_IO says what each reads and writes and which config it uses,
+# so a notebook opened by hand gets the same paths and parameters.
 
-for _name in ("single_axis_derivation", "single_axis_sinusoidal", "single_axis_polynomial", "schematics"):
+for _name in NOTEBOOK_IO:
 
     rule:
         name:

@@ -1,0 +1,98 @@
+# ---
+# jupyter:
+#   jupytext:
+#     formats: py:percent
+#     text_representation:
+#       extension: .py
+#       format_name: percent
+#   kernelspec:
+#     display_name: Python 3
+#     language: python
+#     name: python3
+# ---
+
+# %% [markdown]
+# # Dual-axis accelerometer in the inertial frame: snapshot and animation
+#
+# The fast revolving-and-turning case drawn as it would be seen from outside: the packaging
+# and the proof mass as squares, the springs between their corners, and the path of the
+# proof mass's centre.  The animation replaces the source report's external video.  Frames
+# after the model has broken down (proof mass outside the packaging, or a spring inverted)
+# show the proof mass in red.
+
+# %% tags=["parameters"]
+# Defaults for working by hand; under the workflow a cell injected below replaces them.
+from mems_accel.notebook import defaults
+
+params, inputs, outputs = defaults("dual_axis_animation")
+
+# %%
+import numpy as np
+from matplotlib.animation import FuncAnimation, PillowWriter
+
+from mems_accel import dual_axis, schematics, style
+from mems_accel.results import fixed, write_json
+
+p, anim = params["dual_axis"], params["dual_axis"]["animation"]
+t = np.linspace(0.0, p["revolving_spinning"]["t_end"], p["n_t"])
+run = dual_axis.simulate("revolving_spinning", t, gamma=anim["gamma"], k=p["k"], m=p["m"],
+                         h=p["h"], d=p["d"], rtol=p["rtol"], atol=p["atol"])
+broken = run.outside | run.spring_collapsed
+path = run.packaging[:2] + run.q[:2]  # centre of the proof mass in the inertial frame
+reach = float(np.max(np.abs(path))) + p["h"]
+
+
+def frame_axes(ax):
+    ax.set_xlim(-reach, reach)
+    ax.set_ylim(-reach, reach)
+    ax.set_aspect("equal")
+    ax.set_xlabel(r"$x$ [m]")
+    ax.set_ylabel(r"$y$ [m]")
+
+
+# %% [markdown]
+# ## Snapshot (source figure 13)
+
+# %%
+i = int(np.searchsorted(t, anim["snapshot_time"]))
+fig, ax = style.figure(figsize=(4.4, 4.4))
+ax.plot(*path[:, : i + 1], color="C1", lw=0.8, label="path of the proof mass")
+schematics.dual_axis(ax, *dual_axis.vertices(run, i), centre=run.packaging[:2, i], broken=broken[i])
+ax.set_title(f"$t = {t[i]:.2f}$ s" + (" (model broken down)" if broken[i] else ""))
+frame_axes(ax)
+ax.legend(loc="lower left", fontsize=7)
+fig.tight_layout()
+style.savefig(fig, outputs["dual_axis_snapshot"])
+
+# %% [markdown]
+# ## Animation
+
+# %%
+frames = np.linspace(0, t.size - 1, anim["frames"]).astype(int)
+fig, ax = style.figure(figsize=(3.6, 3.6), dpi=80)
+
+
+def draw(n):
+    ax.clear()
+    k = frames[n]
+    ax.plot(*path[:, : k + 1], color="C1", lw=0.7)
+    schematics.dual_axis(ax, *dual_axis.vertices(run, k), centre=run.packaging[:2, k], broken=broken[k])
+    ax.set_title(f"t = {t[k]:5.2f} s", fontsize=8)
+    frame_axes(ax)
+
+
+movie = FuncAnimation(fig, draw, frames=len(frames))
+gif = outputs["dual_axis_animation"]
+movie.save(gif + ".tmp.gif", writer=PillowWriter(fps=anim["fps"]), dpi=80)
+import os  # noqa: E402  (the rename keeps a killed build from leaving half a GIF)
+
+os.replace(gif + ".tmp.gif", gif)
+
+# %%
+write_json(outputs["numbers"], {
+    "snapshot_time": fixed(t[i], 2),
+    "frames": str(len(frames)),
+    "fps": str(anim["fps"]),
+    "gamma": f"{anim['gamma']:g}",
+    "broken_fraction": f"{100 * broken.mean():.0f} %",
+})

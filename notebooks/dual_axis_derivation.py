@@ -1,0 +1,97 @@
+# ---
+# jupyter:
+#   jupytext:
+#     formats: py:percent
+#     text_representation:
+#       extension: .py
+#       format_name: percent
+#   kernelspec:
+#     display_name: Python 3
+#     language: python
+#     name: python3
+# ---
+
+# %% [markdown]
+# # Dual-axis accelerometer: the derivation and its cross-check
+#
+# A square proof mass ($m$, centre-to-vertex distance $d$) hangs on four corner springs
+# inside a square packaging of width $h$ whose centre follows $(f(t), g(t))$ and which turns
+# by $\theta(t)$.  The coordinates are the mass's displacement $(q_1, q_2)$ from the packaging
+# centre and its rotation $q_3$ relative to the packaging.  The equations of motion come from
+# the Lagrangian with a dissipation function in the spring-length rates, and again,
+# independently, from Newton–Euler: the forces and torques of the four spring-dampers.
+
+# %% tags=["parameters"]
+# Defaults for working by hand; under the workflow a cell injected below replaces them.
+from mems_accel.notebook import defaults
+
+params, inputs, outputs = defaults("dual_axis_derivation")
+
+# %%
+import time
+
+import numpy as np
+from IPython.display import Math, display
+
+from mems_accel import dual_axis
+from mems_accel.derivation import dual_axis as da
+from mems_accel.results import fixed, sci, write_json
+
+p = params["dual_axis"]
+start = time.perf_counter()
+derivation = da.derive()
+numeric = da.generate_numeric()
+derive_seconds = time.perf_counter() - start
+equations = da.report_equations()
+for key in ("r_cm", "alpha", "beta", "psi", "kinetic", "potential", "dissipation",
+            "eom_1", "eom_2", "eom_3", "mass_matrix"):
+    display(Math(equations[key]))
+print(f"derivation and code generation: {derive_seconds:.2f} s")
+
+# %% [markdown]
+# ## Cross-check: Lagrange against Newton–Euler
+# On random states, with unequal springs, damping and a moving, turning packaging, the two
+# sets of equations must agree to rounding.
+
+# %%
+worst = da.check_newton_euler(n_states=50, seed=1)
+print(f"largest relative difference over 50 random states: {worst:.2e}")
+assert worst <= 1e-12, f"Lagrange and Newton-Euler equations differ by {worst:.2e}"
+
+# %% [markdown]
+# ## Linearisation at rest
+# At rest every spring lies along a diagonal and is unstretched, so it resists translation
+# along its own axis only and gives no torque to first order: the rotation $q_3$ has no
+# linear stiffness at all.
+
+# %%
+display(Math(equations["stiffness"]))
+display(Math(equations["omega_squared"]))
+omega = dual_axis.natural_frequencies(k=p["k"], m=p["m"], h=p["h"], d=p["d"])
+print("natural angular frequencies [rad/s]:", omega)
+k_mean = float(np.mean(p["k"]))
+if np.ndim(p["k"]) == 0:  # equal springs: √(2k/m) twice and 0, as the matrices above say
+    assert np.allclose(omega, [0.0, np.sqrt(2 * k_mean / p["m"]), np.sqrt(2 * k_mean / p["m"])])
+
+# %% [markdown]
+# ## The source report's printed equations against the derivation
+
+# %%
+errata = da.seed_errata()
+for e in errata:
+    print(f"{'ok  ' if e['passed'] else 'FAIL'} {e['id']}: {e['check']}")
+assert all(e["passed"] for e in errata), [e["id"] for e in errata if not e["passed"]]
+
+# %%
+write_json(outputs["equations"], equations)
+write_json(outputs["errata"], {"errata": errata})
+write_json(outputs["numbers"], {
+    "derive_seconds": fixed(derive_seconds, 1),
+    "cross_check": f"${sci(max(worst, 1e-17))}$",
+    "omega_translation": fixed(omega[-1], 3),
+    "omega_translation_hz": fixed(omega[-1] / (2 * np.pi), 3),
+    "omega_rotation": fixed(abs(omega[0]), 3),
+    "seed_omega0": fixed(np.sqrt(k_mean / p["m"]), 3),  # the source report's √(k/m)
+    "k": f"{k_mean:g}", "m": f"{p['m']:g}", "h": f"{p['h']:g}", "d": f"{p['d']:g}",
+    "rest_length": fixed(p["h"] / np.sqrt(2) - p["d"], 4),
+})

@@ -1,0 +1,153 @@
+# ---
+# jupyter:
+#   jupytext:
+#     formats: py:percent
+#     text_representation:
+#       extension: .py
+#       format_name: percent
+#   kernelspec:
+#     display_name: Python 3
+#     language: python
+#     name: python3
+# ---
+
+# %% [markdown]
+# # Dual-axis accelerometer: simulations
+#
+# The packaging at rest with the proof mass released from several positions; the packaging
+# revolving on a circle; revolving and turning; and, beyond the source report, the damped
+# model's decay.  Each run is checked: energy is conserved when nothing drives or damps the
+# mass, halving the tolerances changes nothing that matters, and a run in which the proof
+# mass leaves the packaging or a spring passes through zero length is flagged, not drawn as
+# if it were physical.
+
+# %% tags=["parameters"]
+# Defaults for working by hand; under the workflow a cell injected below replaces them.
+from mems_accel.notebook import defaults
+
+params, inputs, outputs = defaults("dual_axis_simulation")
+
+# %%
+import csv
+
+import numpy as np
+
+from mems_accel import dual_axis, plotting, style
+from mems_accel.results import fixed, sci, write_json
+
+p = params["dual_axis"]
+model = {key: p[key] for key in ("k", "m", "h", "d")}
+tol = {"rtol": p["rtol"], "atol": p["atol"]}
+
+
+def times(t_end):
+    return np.linspace(0.0, t_end, p["n_t"])
+
+
+def run(motion, t_end, **kwargs):
+    return dual_axis.simulate(motion, times(t_end), **model, **tol, **kwargs)
+
+
+def tolerance_change(motion, t_end, **kwargs):
+    """Largest change of (q, q̇) when both tolerances are halved."""
+    a = run(motion, t_end, **kwargs)
+    b = dual_axis.simulate(motion, times(t_end), **model, rtol=p["rtol"] / 2, atol=p["atol"] / 2, **kwargs)
+    return float(max(np.max(np.abs(a.q - b.q)), np.max(np.abs(a.qdot - b.qdot))))
+
+
+# %% [markdown]
+# ## Packaging at rest (source figure 9)
+
+# %%
+st = p["stationary"]
+released = [run("stationary", st["t_end"], q0=q0) for q0 in st["q0"]]
+drift = max(float(np.max(np.abs(e - e[0])) / e[0]) for e in map(dual_axis.energy, released))
+print(f"largest relative energy drift: {drift:.2e}")
+assert drift <= p["energy_drift_target"], f"energy drift {drift:.2e}"
+
+fig, ax = style.figure(figsize=(4.4, 4.8))
+for color, r in zip(plotting.CASE_COLORS * 2, released):
+    ax.plot(r.q[0], r.q[1], color=color, lw=0.9,
+            label=rf"$q_0 = ({r.q[0, 0]:g}, {r.q[1, 0]:g}, {r.q[2, 0]:g})$")
+    ax.plot(r.q[0, 0], r.q[1, 0], "o", color=color, ms=3)
+ax.set_aspect("equal")
+ax.set_xlabel(r"$q_1$ [m]")
+ax.set_ylabel(r"$q_2$ [m]")
+ax.locator_params(nbins=5)
+fig.legend(*ax.get_legend_handles_labels(), loc="lower center", ncol=2, fontsize=7, frameon=False)
+fig.tight_layout(rect=(0, 0.14, 1, 1))
+style.savefig(fig, outputs["dual_axis_stationary"])
+
+# %% [markdown]
+# ## Revolving, and revolving while turning (source figures 10–12)
+
+# %%
+rv, rs = p["revolving"], p["revolving_spinning"]
+revolving = run("revolving", rv["t_end"], gamma=rv["gamma"])
+spinning = {g: run("revolving_spinning", rs["t_end"], gamma=g) for g in rs["gammas"]}
+style.savefig(plotting.dual_axis_phase_portraits(revolving), outputs["dual_axis_revolving"])
+slow, fast = min(spinning), max(spinning)
+style.savefig(plotting.dual_axis_phase_portraits(spinning[slow]), outputs["dual_axis_revolving_spinning_slow"])
+style.savefig(plotting.dual_axis_phase_portraits(spinning[fast]), outputs["dual_axis_revolving_spinning_fast"])
+
+changes = {
+    "stationary": tolerance_change("stationary", st["t_end"], q0=st["q0"][0]),
+    "revolving": tolerance_change("revolving", rv["t_end"], gamma=rv["gamma"]),
+    "revolving_spinning": tolerance_change("revolving_spinning", rs["t_end"], gamma=slow),
+}
+print("change when the tolerances are halved:", changes)
+assert max(changes.values()) <= p["tolerance_target"], changes
+
+# %% [markdown]
+# ## Beyond the source report: damping
+# With $c > 0$ every spring-damper removes energy at the rate $c\,\dot\ell_j^2$, so the
+# mechanical energy falls monotonically.
+
+# %%
+dm = p["damped"]
+damped = {c: run("stationary", dm["t_end"], q0=dm["q0"], c=c) for c in dm["c"]}
+fig, axes = style.figure(1, 2, figsize=(7.2, 2.8))
+for color, (c, r) in zip(plotting.CASE_COLORS, damped.items()):
+    e = dual_axis.energy(r)
+    if c > 0:
+        assert np.all(np.diff(e) <= 1e-15 * e[0]), f"energy rises with c = {c}"
+    axes[0].semilogy(r.t, e / e[0], color=color, label=f"$c = {c:g}$")
+    axes[1].plot(r.t, r.q[2], color=color)
+axes[0].set_ylabel(r"$E(t)/E(0)$")
+axes[1].set_ylabel(r"$q_3$ [rad]")
+for ax in axes:
+    ax.set_xlabel(r"$t$ [s]")
+axes[0].legend()
+fig.tight_layout()
+style.savefig(fig, outputs["dual_axis_damped"])
+
+# %%
+runs = [("stationary", None, r) for r in released] + [("revolving", rv["gamma"], revolving)]
+runs += [("revolving_spinning", g, r) for g, r in spinning.items()]
+with open(outputs["runs"], "w", newline="") as fh:
+    writer = csv.writer(fh)
+    writer.writerow(["motion", "gamma", "max_abs_q1", "max_abs_q2", "max_abs_q3", "breakdown_time"])
+    for motion, gamma, r in runs:
+        writer.writerow([motion, gamma, *np.max(np.abs(r.q), axis=1), r.breakdown_time])
+
+c_max = max(dm["c"])
+final = dual_axis.energy(damped[c_max])
+write_json(outputs["numbers"], {
+    "energy_drift": f"${sci(drift)}$",
+    "energy_drift_target": f"${sci(p['energy_drift_target'], 1)}$",
+    "tolerance_change": f"${sci(max(changes.values()))}$",
+    "tolerance_target": f"${sci(p['tolerance_target'], 1)}$",
+    "rtol": f"${sci(p['rtol'], 1)}$", "atol": f"${sci(p['atol'], 1)}$",
+    "n_released": str(len(released)),
+    "t_stationary": f"{st['t_end']:g}", "t_revolving": f"{rv['t_end']:g}",
+    "gamma_revolving": f"{rv['gamma']:g}", "gamma_slow": f"{slow:g}", "gamma_fast": f"{fast:g}",
+    "revolving_broken": "does not" if revolving.breakdown_time is None else "does",
+    "slow_broken": "does not" if spinning[slow].breakdown_time is None else "does",
+    "fast_breakdown": "never" if spinning[fast].breakdown_time is None else f"{spinning[fast].breakdown_time:.2f}",
+    "fast_max_q": fixed(float(np.max(np.hypot(*spinning[fast].q[:2]))), 2),
+    "q3_max_slow": fixed(float(np.max(np.abs(spinning[slow].q[2]))), 3),
+    "q3_max_revolving": fixed(float(np.max(np.abs(revolving.q[2]))), 3),
+    "c_max": f"{c_max:g}",
+    "energy_left": f"${sci(float(final[-1] / final[0]))}$",
+    "t_damped": f"{dm['t_end']:g}",
+})
