@@ -43,3 +43,13 @@ dual_axis:
   revolving_spinning: {gammas: [1.0, 5.0], t_end: 20.0}
   damped: {c: [0.0, 0.2, 1.0], q0: [0.1, 0.05, 0.3], t_end: 20.0}
   animation: {gamma: 5.0, frames: 80, fps: 10, snapshot_time: 2.0}
+
+realistic:
+  device: ADXL1005
+  source: "Analog Devices, ADXL1005 data sheet, Rev. 0: sensor resonance frequency 42 kHz, output 3 dB bandwidth about 21 kHz"
+  f_res_hz: 42000.0         # resonance of the sensing element, taken as ω₀/2π [Hz]
+  bandwidth_hz: 21000.0     # the datasheet's 3 dB output bandwidth [Hz]
+  m_kg: 1.0e-9              # proof mass [kg]: assumed, 1 µg (not on the datasheet)
+  zeta: [0.02, 0.2, 0.6]    # damping ratios to compare (not on the datasheet)
+  E: [0.01, 0.05, 0.1]      # linearity bands
+  g: 9.80665                # standard gravity [m/s²]

@@ -86,7 +86,6 @@ assert all(e["passed"] for e in errata), [e["id"] for e in errata if not e["pass
 write_json(outputs["equations"], equations)
 write_json(outputs["errata"], {"errata": errata})
 write_json(outputs["numbers"], {
-    "derive_seconds": fixed(derive_seconds, 1),
     "cross_check": f"${sci(max(worst, 1e-17))}$",
     "omega_translation": fixed(omega[-1], 3),
     "omega_translation_hz": fixed(omega[-1] / (2 * np.pi), 3),

@@ -158,12 +158,17 @@ for key, value in findings.items():
 
 # %%
 series_errors = [abs(r["rel_err_series"]) for r in rows if r["series_applicable"]]
+# The seed's stiffest case at the middle tolerance: how the exact γ_max moves with λ.
+stiff = [r for r in rows if r["omega0"] == max(seed_omega0) and r["E"] == E_mid]
+trend = ", ".join(f"{r['gamma_max_exact']:.3g}" for r in stiff)
+trend_lams = ", ".join(f"{r['lam']:g}" for r in stiff)
 no_series = sorted({(r["omega0"], r["lam"]) for r in rows if not r["series_applicable"]})
 write_json(outputs["equations"], equations)
 write_json(outputs["tables"], {"seed_cases": header + "\n" + body, "optimal_damping": opt_table})
 write_json(outputs["errata"], {"errata": errata, "checks": symbolic})
 write_json(outputs["numbers"], {
     "n_verified": str(n_verified),
+    "trend_omega0": f"{max(seed_omega0):g}", "trend": trend, "trend_lams": trend_lams,
     "rtol": f"${sci(p['rtol'], 1)}$",
     "E_list": ", ".join(f"{E:g}" for E in p["E"]),
     "E_mid": f"{E_mid:g}",

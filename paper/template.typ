@@ -11,6 +11,8 @@
 #set figure(numbering: none)
 #set table(inset: 5pt, stroke: (x, y) => if y == 0 { (bottom: 0.6pt) } else { none })
 #show figure.where(kind: table): set figure.caption(position: top)
+// Long tables (the errata) must be able to continue on the next page.
+#show figure.where(kind: table): set block(breakable: true)
 #show link: set text(fill: rgb("#1f4e9c"))
 
 #align(center)[

@@ -1,5 +1,6 @@
 # Shared helpers: configuration check, notebook steps and paths from mems_accel.paths.
 import json
+import os
 import sys
 
 from snakemake.exceptions import WorkflowError
@@ -8,7 +9,12 @@ from mems_accel import config as mconfig
 from mems_accel import paths
 from mems_accel.paths import NOTEBOOK_IO, rel
 
-PYTHON = sys.executable
+# Jobs run `python` from the environment Snakemake itself runs in, activated or not.
+envvars:
+    "PATH",
+
+
+os.environ["PATH"] = os.pathsep.join([os.path.dirname(sys.executable), os.environ.get("PATH", "")])
 
 # Validate before any job runs.  Another configuration file is chosen with
 # `--config config=PATH` (read here, so a YAML error names its line) or `--configfile PATH`.
@@ -51,5 +57,5 @@ def nb_spec(name):
     return json.dumps(spec, sort_keys=True)
 
 
-NOTEBOOK_SHELL = PYTHON + " -m mems_accel.notebook {params.name} --spec {params.spec:q} 2> >(tee {log} >&2)"
+NOTEBOOK_SHELL = "python -m mems_accel.notebook {params.name} --spec {params.spec:q} 2> >(tee {log} >&2)"
 

@@ -5,6 +5,7 @@ rule report:
     input:
         source="paper/report.md",
         template="paper/template.typ",
+        css="paper/report.css",
         code=rel(paths.PACKAGE / "report.py"),
         results=[v for name, io in NOTEBOOK_IO.items() for v in nb_output(name).values()
                  if v.endswith((".json", ".png", ".csv"))],
@@ -16,4 +17,20 @@ rule report:
     benchmark:
         "benchmarks/report.tsv"
     shell:
-        PYTHON + " -m mems_accel.report {input.source} --pdf {output.pdf} --html {output.html} 2> >(tee {log} >&2)"
+        "python -m mems_accel.report {input.source} --pdf {output.pdf} --html {output.html} 2> >(tee {log} >&2)"
+
+
+rule rulegraph:
+    # The workflow's own dependency graph, as Graphviz text (drawn by a notebook, no Graphviz).
+    input:
+        "Snakefile",
+        "rules/common.smk",
+        "rules/notebooks.smk",
+        "rules/report.smk",
+        rel(paths.PACKAGE / "paths.py"),
+    output:
+        rel(paths.RESULTS / "workflow" / "rulegraph.dot"),
+    log:
+        "logs/rulegraph.log",
+    shell:
+        "python -m snakemake --rulegraph --nolock --quiet all > {output} 2> >(tee {log} >&2)"

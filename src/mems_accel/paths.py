@@ -21,8 +21,9 @@ LOGS = ROOT / "logs"
 MATPLOTLIBRC = Path(__file__).with_name("matplotlibrc")
 MANIFEST = FIGURES / "SHA256SUMS"
 PACKAGE = Path(__file__).resolve().parent
-# Modules every notebook step uses; a change to one reruns every notebook.
-COMMON_CODE = ("notebook.py", "results.py", "style.py", "matplotlibrc", "paths.py")
+# Modules every notebook step uses; a change to one reruns every notebook.  (paths.py is
+# left out: Snakemake itself notices when a rule's files or parameters change.)
+COMMON_CODE = ("notebook.py", "results.py", "style.py", "matplotlibrc")
 
 
 def rel(path):
@@ -124,6 +125,34 @@ NOTEBOOK_IO = {
                 **_figures("dual_axis_snapshot.png", "dual_axis_animation.gif"),
             },
             code=("derivation/dual_axis.py", "dual_axis.py", "schematics.py"),
+        ),
+        NotebookIO(
+            name="realistic",
+            config=("realistic",),
+            output={**_results("realistic", "numbers.json", "tables.json"),
+                    **_figures("realistic_linear_range.png")},
+            code=("linearity.py", "single_axis.py"),
+        ),
+        NotebookIO(
+            name="errata",
+            config=(),
+            input={
+                "single_axis": RESULTS / _SA / "checks.json",
+                "sinusoidal": RESULTS / "single_axis_sinusoidal" / "numbers.json",
+                "polynomial": RESULTS / "single_axis_polynomial" / "numbers.json",
+                "dual_axis": RESULTS / "dual_axis_derivation" / "errata.json",
+                "linearity": RESULTS / "linearity" / "errata.json",
+                "comparison": RESULTS / "linearity" / "comparison.csv",
+            },
+            output=_results("errata", "tables.json", "numbers.json", "errata.json"),
+            code=("errata.py",),
+        ),
+        NotebookIO(
+            name="workflow_graph",
+            config=(),
+            input={"rulegraph": RESULTS / "workflow" / "rulegraph.dot"},
+            output=_figures("workflow_graph.png"),
+            code=("dag.py",),
         ),
         NotebookIO(
             name="schematics",

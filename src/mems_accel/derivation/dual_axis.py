@@ -495,8 +495,8 @@ def _erratum_eq17():
     return dict(
         id="eq17",
         equation="(17)",
-        seed=_SEED["eq17"],
-        corrected=r"\alpha_2 = " + latex(der.alpha[1]) + r",\quad \beta_2 = " + latex(der.beta[1]),
+        seed="eq. (17), the vertices alpha_2 and beta_2, printed twice",
+        corrected="printed once; the four vertex pairs as printed are all correct",
         check="eq 17 is printed twice, identically; eqs 16–19 as printed equal "
         "α_j = r_cm + d (cos, sin)(θ + q3 + ψ_j), β_j = [f, g] + h/√2 (cos, sin)(θ + ψ_j), "
         "ψ_j = −π/4, π/4, 3π/4, 5π/4, so no vertex is missing",

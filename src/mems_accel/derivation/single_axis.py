@@ -316,9 +316,9 @@ def seed_errata():
     return [
         {"id": "eq3", "equation": "Eq. (3)", "check": "eom_without_fdot2",
          "seed": r"T = \tfrac12 m(2\dot f\dot q_1 + \dot q_1^2)",
-         "corrected": sm.latex(sm.Symbol("T")) + " = " + sm.latex(dotted(sm.expand(d.T)))
-         + r"; the term \tfrac12 m\dot f^2 may be dropped, it does not change the equation of motion",
-         "note": "the printed '=' is an equality only up to a term free of q_1"},
+         "corrected": sm.latex(sm.Symbol("T")) + " = " + sm.latex(dotted(sm.expand(d.T))),
+         "note": "the printed '=' holds only up to the term m fdot^2/2, which is free of q_1 "
+                 "and so may be dropped without changing the equation of motion"},
         {"id": "eq4", "equation": "Eq. (4)", "check": "lagrangian_has_U",
          "seed": r"\mathcal{L} = T - U = \tfrac12 m(2\dot f\dot q_1+\dot q_1^2) = \dots",
          "corrected": r"\mathcal{L} = " + sm.latex(dotted(sm.expand(d.L))),
@@ -330,6 +330,6 @@ def seed_errata():
          "seed": r"\phi(t) \in [0, 2\pi)", "corrected": r"\phi \in (0, \pi) \text{ for } \lambda, \gamma > 0",
          "note": "phi does not depend on t, and Im((omega0^2-gamma^2)+2i lambda gamma) = 2 lambda gamma > 0"},
         {"id": "h_single", "equation": "Sec. 2.2.1", "check": "eom_free_of_h",
-         "seed": r"h = 1,\ d = 0.3", "corrected": r"\text{neither } h \text{ nor } d \text{ enters eq. (7)}",
+         "seed": "h = 1, d = 0.3", "corrected": r"\text{neither } h \text{ nor } d \text{ enters eq. (7)}",
          "note": f"h cancels from U (checked: {no_h}); d belongs to the dual-axis model"},
     ]
