@@ -5,6 +5,7 @@
 
 include: "rules/common.smk"
 include: "rules/notebooks.smk"
+include: "rules/sweep.smk"
 include: "rules/report.smk"
 
 

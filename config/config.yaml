@@ -53,3 +53,21 @@ realistic:
   zeta: [0.02, 0.2, 0.6]    # damping ratios to compare (not on the datasheet)
   E: [0.01, 0.05, 0.1]      # linearity bands
   g: 9.80665                # standard gravity [m/s²]
+
+sweep:
+  size: default             # default: the small grid below; large: the enlarged grid
+  default: {k: [10.0, 40.0], c: [1.0, 3.0]}
+  large: {k: [5.0, 10.0, 20.0, 40.0, 80.0], c: [0.5, 1.0, 2.0, 3.0, 4.0, 6.0]}
+  E: 0.05                   # linearity band
+  m: 1.0
+  h: 1.0
+  d: 0.3
+  rtol: 1.0e-8
+  atol: 1.0e-10
+  n_t: 2001
+  settle_periods: 2.0       # wait the longer of these many periods ...
+  settle_decay: 6.0         # ... and these many decay times 1/λ before measuring the orbit
+  scan_min: 0.1             # scan γ/ω_t from here ...
+  scan_max: 1.5             # ... to here
+  n_scan: 15
+  xtol: 1.0e-3              # γ_max to this fraction of ω_t

@@ -69,19 +69,24 @@ style.savefig(fig, outputs["dual_axis_snapshot"])
 
 # %%
 frames = np.linspace(0, t.size - 1, anim["frames"]).astype(int)
-fig, ax = style.figure(figsize=(3.6, 3.6), dpi=80)
+fig, ax = style.figure(figsize=(3.2, 3.2), dpi=80)
+fig.subplots_adjust(0, 0, 1, 1)
+frame_axes(ax)
+ax.axis("off")  # no ticks to redraw in every frame: the drawing moves, the frame stays
+trail = ax.plot([], [], color="C1", lw=0.7)[0]
+label = ax.text(0.03, 0.97, "", transform=ax.transAxes, va="top", fontsize=8)
+drawing = schematics.dual_axis(ax, *dual_axis.vertices(run, 0), centre=run.packaging[:2, 0])
 
 
 def draw(n):
-    ax.clear()
     k = frames[n]
-    ax.plot(*path[:, : k + 1], color="C1", lw=0.7)
-    schematics.dual_axis(ax, *dual_axis.vertices(run, k), centre=run.packaging[:2, k], broken=broken[k])
-    ax.set_title(f"t = {t[k]:5.2f} s", fontsize=8)
-    frame_axes(ax)
+    trail.set_data(*path[:, : k + 1])
+    label.set_text(f"t = {t[k]:5.2f} s" + ("  (broken down)" if broken[k] else ""))
+    return [trail, label, *drawing.update(*dual_axis.vertices(run, k), centre=run.packaging[:2, k],
+                                          broken=broken[k])]
 
 
-movie = FuncAnimation(fig, draw, frames=len(frames))
+movie = FuncAnimation(fig, draw, frames=len(frames), blit=True)
 gif = outputs["dual_axis_animation"]
 movie.save(gif + ".tmp.gif", writer=PillowWriter(fps=anim["fps"]), dpi=80)
 import os  # noqa: E402  (the rename keeps a killed build from leaving half a GIF)

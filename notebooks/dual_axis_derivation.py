@@ -83,6 +83,7 @@ for e in errata:
 assert all(e["passed"] for e in errata), [e["id"] for e in errata if not e["passed"]]
 
 # %%
+da.save_numeric(outputs["numeric"])  # later steps load the generated code from here
 write_json(outputs["equations"], equations)
 write_json(outputs["errata"], {"errata": errata})
 write_json(outputs["numbers"], {

@@ -77,12 +77,12 @@ def duhamel(omega0, lam, times):
 
 
 check_idx = np.linspace(0, t.size - 1, 13).astype(int)[1:]
-solutions, errors = {}, []
-for omega0 in omega0s:
-    for lam in lams:
-        q, qd = single_axis.simulate(omega0=omega0, lam=lam, forcing=f2, t=t, rtol=p["rtol"], atol=p["atol"])
-        solutions[omega0, lam] = (q, qd)
-        errors.append(float(np.max(np.abs(q[check_idx] - duhamel(omega0, lam, t[check_idx])))))
+pairs = [(omega0, lam) for omega0 in omega0s for lam in lams]
+runs = single_axis.simulate_many(omega0=[w for w, _ in pairs], lam=[v for _, v in pairs],
+                                 forcing=[f2] * len(pairs), t=t, rtol=p["rtol"], atol=p["atol"])
+solutions = dict(zip(pairs, runs))
+errors = [float(np.max(np.abs(q[check_idx] - duhamel(w, lam, t[check_idx]))))
+          for (w, lam), (q, _) in solutions.items()]
 max_error = max(errors)
 print(f"largest |solve_ivp - Duhamel| over {len(errors)} cases: {max_error:.2e}")
 assert max_error <= p["error_target"], f"numerical and Duhamel solutions differ by {max_error:.2e}"

@@ -50,19 +50,18 @@ def forcing_frequency(case, omega0, lam):
 # ## Analytic against numerical solution
 
 # %%
+cases = [(omega0, lam, case, forcing_frequency(case, omega0, lam))
+         for omega0 in omega0s for lam in lams for case in p["gamma_cases"]]
+cases = [c for c in cases if c[3] is not None]  # no resonance: nothing to drive at
+numerical = single_axis.simulate_many(
+    omega0=[c[0] for c in cases], lam=[c[1] for c in cases], t=t, rtol=p["rtol"], atol=p["atol"],
+    forcing=[forcing.sinusoidal(F=p["F"], gamma=c[3]) for c in cases])
 rows = []
-for omega0 in omega0s:
-    for lam in lams:
-        for case in p["gamma_cases"]:
-            gamma = forcing_frequency(case, omega0, lam)
-            if gamma is None:
-                continue
-            q, qd = single_axis.response(omega0=omega0, lam=lam, gamma=gamma, t=t, F=p["F"])
-            qn, qdn = single_axis.simulate(omega0=omega0, lam=lam, t=t, rtol=p["rtol"], atol=p["atol"],
-                                           forcing=forcing.sinusoidal(F=p["F"], gamma=gamma))
-            rows.append({"omega0": omega0, "lam": lam, "case": str(case), "gamma": gamma,
-                         "error_q": float(np.max(np.abs(q - qn))),
-                         "error_qdot": float(np.max(np.abs(qd - qdn)))})
+for (omega0, lam, case, gamma), (qn, qdn) in zip(cases, numerical):
+    q, qd = single_axis.response(omega0=omega0, lam=lam, gamma=gamma, t=t, F=p["F"])
+    rows.append({"omega0": omega0, "lam": lam, "case": str(case), "gamma": gamma,
+                 "error_q": float(np.max(np.abs(q - qn))),
+                 "error_qdot": float(np.max(np.abs(qd - qdn)))})
 max_error = max(max(r["error_q"], r["error_qdot"]) for r in rows)
 print(f"{len(rows)} cases, largest |analytic - numerical| = {max_error:.2e}")
 assert max_error <= p["error_target"], f"analytic and numerical solutions differ by {max_error:.2e}"

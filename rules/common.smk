@@ -33,10 +33,17 @@ config.update(_checked)
 
 
 def nb_input(name):
-    """Notebook source, its package modules and the files it reads."""
+    """Notebook source, its package modules and the files it reads.
+
+    An input without a suffix is a folder of files that the configuration decides; for the
+    sweep, the one file per grid point.
+    """
     io = NOTEBOOK_IO[name]
     code = [rel(paths.PACKAGE / m) for m in (*paths.COMMON_CODE, *io.code)]
-    return {"notebook": rel(io.source), "code": code, **{k: rel(v) for k, v in io.input.items()}}
+    files = {k: rel(v) for k, v in io.input.items() if v.suffix}
+    if name == "sweep":
+        files["points"] = [rel(paths.sweep_point(k, c)) for k, c in paths.sweep_grid(config["sweep"])]
+    return {"notebook": rel(io.source), "code": code, **files}
 
 
 def nb_output(name):
@@ -59,3 +66,21 @@ def nb_spec(name):
 
 NOTEBOOK_SHELL = "python -m mems_accel.notebook {params.name} --spec {params.spec:q} 2> >(tee {log} >&2)"
 
+
+
+_BUILD_LOCK = []  # holds the open lock file for the life of the build
+
+
+onstart:
+    # One build at a time in this folder. flock is released by the kernel when the process
+    # ends, however it ends, so a killed build never blocks the next one.
+    import fcntl
+
+    lock_path = paths.ROOT / ".snakemake" / "build.lock"
+    lock_path.parent.mkdir(exist_ok=True)
+    handle = open(lock_path, "w")
+    try:
+        fcntl.flock(handle, fcntl.LOCK_EX | fcntl.LOCK_NB)
+    except BlockingIOError:
+        raise WorkflowError(f"another build is running in {paths.ROOT} (it holds {lock_path})") from None
+    _BUILD_LOCK.append(handle)

@@ -90,3 +90,17 @@ def test_integrator_failure_raises_with_the_case_named(monkeypatch):
     monkeypatch.setattr(module, "solve_ivp", lambda *a, **k: Failed())
     with pytest.raises(RuntimeError, match=r"omega0=2, lam=0\.5, forcing=polynomial\(A=1\)"):
         module.simulate(omega0=2.0, lam=0.5, forcing=forcing.polynomial(A=1.0), t=T)
+
+
+def test_cases_integrated_together_match_the_analytic_solutions():
+    cases = [(1.0, 0.5, 2.0), (5.0, 5.0, 2.5), (10.0, 0.5, 10.025)]
+    runs = single_axis.simulate_many(omega0=[c[0] for c in cases], lam=[c[1] for c in cases], t=T,
+                                     forcing=[forcing.sinusoidal(F=1.0, gamma=c[2]) for c in cases])
+    for (w, lam, g), (qn, qdn) in zip(cases, runs):
+        q, qd = single_axis.response(omega0=w, lam=lam, gamma=g, t=T)
+        assert max(np.max(np.abs(q - qn)), np.max(np.abs(qd - qdn))) < 1e-8
+
+
+def test_cases_of_different_lengths_are_refused():
+    with pytest.raises(ValueError, match="same length"):
+        single_axis.simulate_many(omega0=[1.0, 2.0], lam=[0.5], forcing=[forcing.polynomial(A=1.0)], t=T)

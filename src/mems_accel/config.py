@@ -69,10 +69,14 @@ def validate(data, schema=None, source="config"):
 
 def _relations(data):
     """Rules between keys, which a JSON schema cannot state; yields (key, message)."""
-    dual = data.get("dual_axis", {})
-    if dual and not dual["d"] < dual["h"] / 2**0.5:
-        yield "dual_axis.d", (f"{dual['d']} must be below h/√2 = {dual['h'] / 2**0.5:.4g}, "
-                              "or the springs have no room (rest length h/√2 − d ≤ 0)")
+    for section in ("dual_axis", "sweep"):
+        part = data.get(section, {})
+        if part and not part["d"] < part["h"] / 2**0.5:
+            yield f"{section}.d", (f"{part['d']} must be below h/√2 = {part['h'] / 2**0.5:.4g}, "
+                                   "or the springs have no room (rest length h/√2 − d ≤ 0)")
+    sweep = data.get("sweep", {})
+    if sweep and not sweep["scan_min"] < sweep["scan_max"]:
+        yield "sweep.scan_min", f"{sweep['scan_min']} must be below sweep.scan_max = {sweep['scan_max']}"
 
 
 def load(path=paths.CONFIG):

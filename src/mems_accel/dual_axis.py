@@ -20,11 +20,29 @@ import math
 from dataclasses import dataclass
 
 import numpy as np
-import sympy as sm
 from scipy.integrate import solve_ivp
 from scipy.linalg import eigh
 
-from mems_accel.derivation import dual_axis as derivation
+from mems_accel import codegen, paths
+
+# The generated functions as the workflow's dual-axis derivation step saved them.
+NUMERIC_CACHE = paths.RESULTS / "dual_axis_derivation" / "numeric.json"
+_DERIVATION = paths.PACKAGE / "derivation" / "dual_axis.py"
+
+
+@functools.lru_cache(maxsize=None)
+def numeric():
+    """The generated mass matrix, forcing, lengths and energy: from the cache if it is current.
+
+    Loading the cache skips SymPy altogether; without it (or when the derivation has changed
+    since it was written) the functions are derived and lambdified here, which takes seconds.
+    """
+    cached = codegen.load(NUMERIC_CACHE, codegen.source_key(_DERIVATION))
+    if cached is not None:
+        return cached
+    from mems_accel.derivation import dual_axis as derivation
+
+    return derivation.generate_numeric()
 
 MOTIONS = ("stationary", "revolving", "revolving_spinning")
 REVOLUTION_X = 1.0  # F, amplitude of f(t) [m]
@@ -224,7 +242,7 @@ def make_rhs(motion="stationary", gamma=1.0, backend="generated"):
         return lambda t, x, p: _newton_euler(x, np.array(r_of_t(t)), p)
     if backend != "generated":
         raise ValueError(f"`backend` must be 'generated' or 'numpy', got {backend!r}")
-    num = derivation.generate_numeric()
+    num = numeric()
 
     def rhs(t, x, p):
         # Python floats: the math-module forcing is fastest on them.
@@ -417,7 +435,7 @@ def natural_frequencies(k=10.0, m=1.0, h=1.0, d=0.3):
     """
     p = parameters(k, m, h, d, 0.0)
     K = np.array(_stiffness_function()(p), dtype=float)
-    M = derivation.generate_numeric().mass_matrix([0.0, 0.0, 0.0], p.tolist())
+    M = numeric().mass_matrix([0.0, 0.0, 0.0], p.tolist())
     lam = eigh(K, M, eigvals_only=True)
     # Round-off can make the zero eigenvalue slightly negative; anything larger is a real error.
     scale = np.max(np.abs(lam))
@@ -429,6 +447,10 @@ def natural_frequencies(k=10.0, m=1.0, h=1.0, d=0.3):
 @functools.lru_cache(maxsize=None)
 def _stiffness_function():
     """Lambdified Hessian of U at rest, built on first use: ``K(p)`` → shape (3, 3)."""
+    import sympy as sm
+
+    from mems_accel.derivation import dual_axis as derivation
+
     return sm.lambdify([derivation.P], derivation.stiffness_at_rest())
 
 

@@ -112,7 +112,9 @@ def _write(nb, ipynb, html):
     from mems_accel.report import render_html
 
     Path(ipynb).parent.mkdir(parents=True, exist_ok=True)
-    nbformat.write(nb, ipynb)
+    tmp = Path(ipynb).with_name(f".{Path(ipynb).name}.tmp")
+    nbformat.write(nb, tmp)
+    os.replace(tmp, ipynb)  # a killed job leaves no half-written notebook
     body, resources = MarkdownExporter().from_notebook_node(nb)
     with tempfile.TemporaryDirectory() as tmp:
         for name, data in resources.get("outputs", {}).items():

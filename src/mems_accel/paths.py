@@ -26,6 +26,21 @@ PACKAGE = Path(__file__).resolve().parent
 COMMON_CODE = ("notebook.py", "results.py", "style.py", "matplotlibrc")
 
 
+def sweep_point(k, c):
+    """Result file of the dual-axis sweep at spring constant `k` and damping `c`.
+
+    Numbers are written with ``%g``; strings (Snakemake's ``"{k}"`` wildcards) pass as they are.
+    """
+    name = "k{}_c{}.json".format(*(x if isinstance(x, str) else f"{x:g}" for x in (k, c)))
+    return RESULTS / "sweep" / "points" / name
+
+
+def sweep_grid(spec):
+    """The (k, c) points of the sweep section of the config: its default grid or its large one."""
+    g = spec["large"] if spec["size"] == "large" else spec["default"]
+    return [(float(k), float(c)) for k in g["k"] for c in g["c"]]
+
+
 def rel(path):
     """`path` relative to the project root, as Snakemake wants it."""
     return str(Path(path).resolve().relative_to(ROOT.resolve()))
@@ -103,28 +118,31 @@ NOTEBOOK_IO = {
         NotebookIO(
             name="dual_axis_derivation",
             config=("dual_axis",),
-            output=_results("dual_axis_derivation", "equations.json", "numbers.json", "errata.json"),
-            code=("derivation/dual_axis.py", "dual_axis.py"),
+            output=_results("dual_axis_derivation", "equations.json", "numbers.json", "errata.json",
+                            "numeric.json"),
+            code=("derivation/dual_axis.py", "dual_axis.py", "codegen.py"),
         ),
         NotebookIO(
             name="dual_axis_simulation",
             config=("dual_axis",),
+            input={"numeric": RESULTS / "dual_axis_derivation" / "numeric.json"},
             output={
                 **_results("dual_axis_simulation", "numbers.json", "runs.csv"),
                 **_figures("dual_axis_stationary.png", "dual_axis_revolving.png",
                            "dual_axis_revolving_spinning_slow.png", "dual_axis_revolving_spinning_fast.png",
                            "dual_axis_damped.png"),
             },
-            code=("derivation/dual_axis.py", "dual_axis.py", "plotting.py"),
+            code=("dual_axis.py", "codegen.py", "plotting.py"),
         ),
         NotebookIO(
             name="dual_axis_animation",
             config=("dual_axis",),
+            input={"numeric": RESULTS / "dual_axis_derivation" / "numeric.json"},
             output={
                 **_results("dual_axis_animation", "numbers.json"),
                 **_figures("dual_axis_snapshot.png", "dual_axis_animation.gif"),
             },
-            code=("derivation/dual_axis.py", "dual_axis.py", "schematics.py"),
+            code=("dual_axis.py", "codegen.py", "schematics.py"),
         ),
         NotebookIO(
             name="realistic",
@@ -153,6 +171,14 @@ NOTEBOOK_IO = {
             input={"rulegraph": RESULTS / "workflow" / "rulegraph.dot"},
             output=_figures("workflow_graph.png"),
             code=("dag.py",),
+        ),
+        NotebookIO(
+            name="sweep",
+            config=("sweep",),
+            input={"points": RESULTS / "sweep" / "points"},  # one file per grid point
+            output={**_results("sweep", "numbers.json", "tables.json"),
+                    **_figures("dual_axis_gamma_max.png")},
+            code=("sweep.py", "linearity.py"),
         ),
         NotebookIO(
             name="schematics",

@@ -1,9 +1,8 @@
 """Model drawings made from the model's own geometry (in place of the seed's sketches)."""
 
 import numpy as np
-from matplotlib.patches import Circle, Rectangle
+from matplotlib.patches import Circle, Polygon, Rectangle
 
-from mems_accel.derivation import single_axis as sa
 
 
 def zigzag(x0, x1, y, turns=6, amplitude=0.06):
@@ -16,6 +15,8 @@ def zigzag(x0, x1, y, turns=6, amplitude=0.06):
 
 def single_axis(ax, h=1.0, f=0.0, q1=0.15):
     """Packaging of width `h` centred at `f`, proof mass at f + `q1`, spring and damper."""
+    from mems_accel.derivation import single_axis as sa  # SymPy only for this drawing
+
     length = float(sa.SPRING_LENGTH.subs({sa.h: h, sa.q: q1}))  # ℓ = q₁ + h/2
     wall = f - h / 2
     mass_x = wall + length
@@ -63,17 +64,36 @@ def spring_path(a, b, turns=5, amplitude=0.025):
     return points[0], points[1]
 
 
-def dual_axis(ax, alpha, beta, centre=None, broken=False):
+class DualAxisDrawing:
     """Packaging (square through β_j), proof mass (square through α_j) and the four springs.
 
+    Drawn once, then moved with :meth:`update`, so that an animation redraws no axes.
     `alpha`, `beta` are shape (2, 4), from :func:`mems_accel.dual_axis.vertices`; a `broken`
     state (proof mass outside, spring inverted) is drawn in red.
     """
-    mass_color = "C3" if broken else "C0"
-    artists = [ax.fill(*beta, facecolor="0.92", edgecolor="0.35", lw=1.2)[0],
-               ax.fill(*alpha, facecolor=mass_color, alpha=0.55, edgecolor=mass_color, lw=1.0)[0]]
-    for j in range(4):
-        artists += ax.plot(*spring_path(alpha[:, j], beta[:, j]), color="C2", lw=0.8)
-    if centre is not None:
-        artists += ax.plot(*centre, "k+", ms=6)
-    return artists
+
+    def __init__(self, ax, alpha, beta, centre=None, broken=False):
+        self.packaging = Polygon(beta.T, closed=True, facecolor="0.92", edgecolor="0.35", lw=1.2)
+        self.mass = Polygon(alpha.T, closed=True, alpha=0.55, lw=1.0)
+        ax.add_patch(self.packaging)
+        ax.add_patch(self.mass)
+        self.springs = [ax.plot([], [], color="C2", lw=0.8)[0] for _ in range(4)]
+        self.centre = ax.plot([], [], "k+", ms=6)[0]
+        self.update(alpha, beta, centre, broken)
+
+    def update(self, alpha, beta, centre=None, broken=False):
+        self.packaging.set_xy(beta.T)
+        self.mass.set_xy(alpha.T)
+        color = "C3" if broken else "C0"
+        self.mass.set_facecolor(color)
+        self.mass.set_edgecolor(color)
+        for j, line in enumerate(self.springs):
+            line.set_data(*spring_path(alpha[:, j], beta[:, j]))
+        if centre is not None:
+            self.centre.set_data([centre[0]], [centre[1]])
+        return [self.packaging, self.mass, *self.springs, self.centre]
+
+
+def dual_axis(ax, alpha, beta, centre=None, broken=False):
+    """Draw the dual-axis model once; see :class:`DualAxisDrawing`."""
+    return DualAxisDrawing(ax, alpha, beta, centre, broken)

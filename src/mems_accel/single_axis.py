@@ -97,20 +97,45 @@ def simulate(omega0, lam, forcing, t, rtol=RTOL, atol=ATOL):
     Returns ``(q, qdot)``, arrays shaped like `t`.  Raises RuntimeError naming the case if
     the integrator fails: a truncated trajectory is never returned.
     """
-    omega0, lam = positive("omega0", omega0), nonnegative("lam", lam)
+    (q, qdot), = simulate_many([omega0], [lam], [forcing], t, rtol=rtol, atol=atol)
+    return q, qdot
+
+
+def simulate_many(omega0, lam, forcing, t, rtol=RTOL, atol=ATOL):
+    """Several cases of eq (7) from rest, integrated together as one system.
+
+    One integration of all cases takes about as many steps as the hardest case alone, so a
+    figure's worth of cases costs little more than one.  The step-size control sees every
+    case, so each is integrated at least as accurately as it would be by itself.
+
+    Parameters
+    ----------
+    omega0, lam : sequence of float, length n
+        Natural frequency [rad/s] and damping coefficient [1/s] of each case.
+    forcing : sequence of Forcing, length n
+    t : array_like, shape(m,)
+
+    Returns
+    -------
+    list of (q, qdot)
+        One pair of arrays, shape(m,), per case.
+    """
+    omega0 = np.array([positive("omega0", w) for w in omega0])
+    lam = np.array([nonnegative("lam", v) for v in lam])
     rtol, atol = positive("rtol", rtol), positive("atol", atol)
     t = times("t", t)
-
-    base_acceleration = forcing.fddot_scalar
+    n = omega0.size
+    if not (lam.size == n == len(forcing)):
+        raise ValueError("`omega0`, `lam` and `forcing` must have the same length")
+    accelerations = [f.fddot_scalar for f in forcing]
 
     def rhs(time, x):
-        q, qd = x
-        return np.array([qd, -2 * lam * qd - omega0**2 * q - base_acceleration(time)])
+        q, qd = x[:n], x[n:]
+        base = np.array([a(time) for a in accelerations])
+        return np.concatenate([qd, -2 * lam * qd - omega0**2 * q - base])
 
-    sol = solve_ivp(rhs, (0.0, t[-1]), [0.0, 0.0], method="DOP853", t_eval=t, rtol=rtol, atol=atol)
+    sol = solve_ivp(rhs, (0.0, t[-1]), np.zeros(2 * n), method="DOP853", t_eval=t, rtol=rtol, atol=atol)
     if not sol.success or sol.y.shape[1] != t.size:
-        raise RuntimeError(
-            f"single-axis integration failed for omega0={omega0:g}, lam={lam:g}, "
-            f"forcing={forcing.label}: {sol.message}"
-        )
-    return sol.y[0], sol.y[1]
+        cases = "; ".join(f"omega0={w:g}, lam={v:g}, forcing={f.label}" for w, v, f in zip(omega0, lam, forcing))
+        raise RuntimeError(f"single-axis integration failed for {cases}: {sol.message}")
+    return [(sol.y[i], sol.y[n + i]) for i in range(n)]

@@ -1,0 +1,313 @@
+"""Checksums of the committed figures and report: write them, check a build against them, accept.
+
+``figures/SHA256SUMS`` (``paths.MANIFEST``) holds one line per file the workflow commits, in
+``sha256sum`` format (``<hex>  <path from the project root>``, sorted by path): every figure a
+notebook writes (the outputs in ``paths.NOTEBOOK_IO`` under ``paths.FIGURES``) and
+``paper/report.pdf``.  From the project root, ``sha256sum -c figures/SHA256SUMS`` checks it too.
+
+Command line::
+
+    python -m mems_accel.manifest check [--against DIR]   # the files (of DIR) match? exit 1 if not
+    python -m mems_accel.manifest accept [--from DIR]     # take new figures after review
+    python -m mems_accel.manifest write                   # rewrite the manifest from the files
+
+``check`` names every file that differs, is missing, or is in ``figures/`` without being in the
+manifest.  For a PNG that differs (for a GIF: its first differing frame) it writes, into
+``results/figure-diffs/``, the regenerated figure, the committed one (``*-expected.png``) and a
+difference image (``*-failed-diff.png``), and prints the RMS difference and the share of
+pixels changed: a numerical change moves a few curves, a rendering change (fonts,
+antialiasing) touches every label.
+"""
+
+import argparse
+import hashlib
+import os
+import shutil
+import subprocess
+import sys
+from dataclasses import dataclass
+from pathlib import Path
+
+from mems_accel import paths
+
+REPORT_PDF = paths.PAPER / "report.pdf"
+DIFFS = paths.RESULTS / "figure-diffs"
+ACCEPT = ".venv/bin/python -m mems_accel.manifest accept"
+
+
+@dataclass(frozen=True)
+class Problem:
+    """One way a tree disagrees with the manifest."""
+
+    kind: str  # "differs", "missing", "not in manifest", "unlisted output", "stale entry"
+    name: str  # path relative to the project root
+    detail: str = ""
+
+    def __str__(self):
+        return f"{self.kind.upper()}: {self.name}" + (f" ({self.detail})" if self.detail else "")
+
+
+def expected_files():
+    """Paths (relative to the root, sorted) of every figure the workflow writes, and the PDF."""
+    figures = paths.FIGURES.resolve()
+    names = {paths.rel(REPORT_PDF)}
+    for io in paths.NOTEBOOK_IO.values():
+        for out in io.output.values():
+            if Path(out).resolve().is_relative_to(figures):
+                names.add(paths.rel(out))
+    return sorted(Path(n).as_posix() for n in names)
+
+
+def digest(path):
+    h = hashlib.sha256()
+    with open(path, "rb") as f:
+        for block in iter(lambda: f.read(1 << 20), b""):
+            h.update(block)
+    return h.hexdigest()
+
+
+def read_manifest(path=paths.MANIFEST):
+    """``{relative path: sha256}`` from a ``sha256sum``-format file."""
+    entries = {}
+    for number, line in enumerate(Path(path).read_text().splitlines(), start=1):
+        if not line.strip():
+            continue
+        hexdigest, sep, name = line.partition("  ")
+        if not sep or len(hexdigest) != 64:
+            raise ValueError(f"{path}:{number}: not a sha256sum line: {line!r}")
+        entries[name.lstrip("*")] = hexdigest
+    return entries
+
+
+def format_manifest(entries):
+    return "".join(f"{entries[name]}  {name}\n" for name in sorted(entries))
+
+
+def _atomic_write(path, data):
+    path = Path(path)
+    path.parent.mkdir(parents=True, exist_ok=True)
+    tmp = path.with_name(f".{path.name}.tmp")
+    tmp.write_bytes(data)
+    os.replace(tmp, path)
+
+
+def _strays(root, listed):
+    """Files in ``figures/`` that the manifest does not list, and temporary files in ``paper/``."""
+    root = Path(root)
+    figures = root / paths.rel(paths.FIGURES)
+    found = []
+    if figures.is_dir():
+        for p in sorted(figures.rglob("*")):
+            name = p.relative_to(root).as_posix()
+            if p.is_file() and p.name != paths.MANIFEST.name and name not in listed:
+                found.append(name)
+    paper = root / paths.rel(paths.PAPER)
+    if paper.is_dir():
+        found += sorted(p.relative_to(root).as_posix() for p in paper.glob(".*.tmp*"))
+    return found
+
+
+def compare(root=paths.ROOT, manifest=paths.MANIFEST):
+    """Every way the files under `root` disagree with `manifest` and with the workflow's outputs."""
+    root = Path(root)
+    entries = read_manifest(manifest)
+    expected = expected_files()
+    problems = [Problem("unlisted output", n, "the workflow writes it; the manifest lacks it")
+                for n in expected if n not in entries]
+    problems += [Problem("stale entry", n, "in the manifest, but no workflow output")
+                 for n in entries if n not in expected]
+    for name in sorted(entries):
+        path = root / name
+        if not path.is_file():
+            problems.append(Problem("missing", name, f"not found in {root}"))
+        elif (actual := digest(path)) != entries[name]:
+            problems.append(Problem("differs", name, f"sha256 {actual[:12]}…, manifest {entries[name][:12]}…"))
+    problems += [Problem("not in manifest", n) for n in _strays(root, {*entries, *expected})]
+    return problems
+
+
+def _reference(name, want, against):
+    """The committed bytes of `name` (those the manifest hashes), if they can be found."""
+    candidates = []
+    if against is not None:
+        candidates.append(lambda: (paths.ROOT / name).read_bytes())
+    candidates.append(lambda: subprocess.run(["git", "show", f"HEAD:{name}"], cwd=paths.ROOT,
+                                             capture_output=True, check=True).stdout)
+    for get in candidates:
+        try:
+            data = get()
+        except (OSError, subprocess.CalledProcessError):
+            continue
+        if hashlib.sha256(data).hexdigest() == want:
+            return data
+    return None
+
+
+def _pixel_stats(expected, actual):
+    import numpy as np
+    from PIL import Image
+
+    a = np.asarray(Image.open(expected).convert("RGBA"), dtype=int)
+    b = np.asarray(Image.open(actual).convert("RGBA"), dtype=int)
+    if a.shape != b.shape:
+        return f"size {a.shape[1]}x{a.shape[0]} -> {b.shape[1]}x{b.shape[0]}"
+    changed = np.any(a != b, axis=-1)
+    return (f"{changed.sum():,} of {changed.size:,} pixels changed ({changed.mean():.4%}), "
+            f"largest channel change {np.abs(a - b).max()}")
+
+
+def _explain(problem, root, entries, diffs, against):
+    """Keep the regenerated file in `diffs`; for a PNG or GIF, write a visual diff, print the RMS."""
+    src = Path(root) / problem.name
+    diffs.mkdir(parents=True, exist_ok=True)
+    stem, suffix = Path(problem.name).stem, Path(problem.name).suffix
+    kept = diffs / Path(problem.name).name
+    shutil.copyfile(src, kept)
+    lines = [f"  regenerated file kept at {kept}"]
+    reference = _reference(problem.name, entries[problem.name], against)
+    if reference is None:
+        lines.append("  the committed version (with the manifest's checksum) was not found: no diff")
+        return lines
+    expected = diffs / f"{stem}-expected{suffix}"
+    expected.write_bytes(reference)
+    lines.append(f"  committed file copied to {expected}")
+    if suffix.lower() == ".gif":
+        frames = _first_changed_frame(expected, kept, diffs / stem)
+        if isinstance(frames, str):
+            lines.append(f"  {frames}")
+            return lines
+        lines.append(f"  frame {frames[0]} is the first that differs:")
+        expected, kept = frames[1:]
+    elif suffix.lower() != ".png":
+        lines.append(f"  size {len(reference)} -> {src.stat().st_size} bytes (no visual diff for {suffix})")
+        return lines
+    lines += _png_diff(expected, kept)
+    return lines
+
+
+def _first_changed_frame(expected, actual, prefix):
+    """For an animation: the first frame that differs, as two PNGs, or what else differs."""
+    import numpy as np
+    from PIL import Image, ImageSequence
+
+    with Image.open(expected) as a, Image.open(actual) as b:
+        fa = [np.asarray(f.convert("RGBA")) for f in ImageSequence.Iterator(a)]
+        fb = [np.asarray(f.convert("RGBA")) for f in ImageSequence.Iterator(b)]
+    for index, (x, y) in enumerate(zip(fa, fb)):
+        if x.shape != y.shape or not np.array_equal(x, y):
+            out = (Path(f"{prefix}-frame{index}-expected.png"), Path(f"{prefix}-frame{index}.png"))
+            Image.fromarray(x).save(out[0])
+            Image.fromarray(y).save(out[1])
+            return index, *out
+    if len(fa) != len(fb):
+        return f"{len(fa)} frames -> {len(fb)} frames, the common ones identical"
+    return "identical frames: only the timing, palette or encoding changed"
+
+
+def _png_diff(expected, kept):
+    from matplotlib.testing.compare import compare_images
+    from matplotlib.testing.exceptions import ImageComparisonFailure
+
+    lines = []
+    try:
+        result = compare_images(str(expected), str(kept), tol=0, in_decorator=True)
+    except ImageComparisonFailure as err:
+        lines.append(f"  images cannot be overlaid: {err}")
+        return lines
+    stats = _pixel_stats(expected, kept)
+    if result is None:
+        lines.append("  RMS difference 0: identical pixels, only the encoding or metadata changed")
+    else:
+        lines.append(f"  RMS difference {result['rms']:.4f} (0-255 scale), {stats}")
+        lines.append(f"  difference image {result['diff']}")
+    return lines
+
+
+def check(against=None, diffs=DIFFS):
+    """Compare the files (of the tree `against`, else this project) with the manifest; 0 if equal."""
+    root = Path(against) if against is not None else paths.ROOT
+    try:
+        problems = compare(root)
+    except FileNotFoundError:
+        print(f"error: {paths.rel(paths.MANIFEST)} does not exist; create it with "
+              "`python -m mems_accel.manifest write`", file=sys.stderr)
+        return 1
+    if not problems:
+        print(f"{len(read_manifest())} files match {paths.rel(paths.MANIFEST)} (in {root})")
+        return 0
+    diffs = Path(diffs)
+    shutil.rmtree(diffs, ignore_errors=True)  # no stale diffs from an earlier check
+    entries = read_manifest()
+    for problem in problems:
+        print(problem)
+        if problem.kind == "differs":
+            print("\n".join(_explain(problem, root, entries, diffs, against)))
+    source = f" --from {against}" if against is not None else ""
+    print(f"\n{len(problems)} problem(s) against {paths.rel(paths.MANIFEST)}. If the changes are "
+          f"intended, review the diffs, then accept them with:\n  {ACCEPT}{source}")
+    return 1
+
+
+def write(root=paths.ROOT):
+    """Rewrite the manifest from the files under `root` (which must all exist)."""
+    root = Path(root)
+    missing = [n for n in expected_files() if not (root / n).is_file()]
+    if missing:
+        raise FileNotFoundError("build first; missing: " + ", ".join(missing))
+    entries = {n: digest(root / n) for n in expected_files()}
+    _atomic_write(paths.MANIFEST, format_manifest(entries).encode())
+    return entries
+
+
+def accept(source=None):
+    """Copy the figures and the PDF from the tree `source` into place and rewrite the manifest."""
+    src = Path(source).resolve() if source is not None else paths.ROOT.resolve()
+    names = expected_files()
+    missing = [n for n in names if not (src / n).is_file()]
+    if missing:
+        print(f"error: {src} lacks {', '.join(missing)}; build it first", file=sys.stderr)
+        return 1
+    old = read_manifest() if paths.MANIFEST.exists() else {}
+    if src != paths.ROOT.resolve():
+        for name in names:
+            _atomic_write(paths.ROOT / name, (src / name).read_bytes())
+    for name in _strays(paths.ROOT, set(names)):
+        (paths.ROOT / name).unlink()
+        print(f"removed {name}: no workflow output")
+    entries = write()
+    for name in names:
+        if old.get(name) != entries[name]:
+            print(f"accepted {name}" + ("" if name in old else " (new)"))
+    for name in sorted(set(old) - set(entries)):
+        print(f"dropped {name} from the manifest")
+    print(f"{paths.rel(paths.MANIFEST)}: {len(entries)} files")
+    return 0
+
+
+def main(argv=None):
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    sub = parser.add_subparsers(dest="command", required=True)
+    p_check = sub.add_parser("check", help="compare the files with the manifest; exit 1 on any difference")
+    p_check.add_argument("--against", metavar="DIR", help="a rebuilt copy of the project to check instead")
+    p_check.add_argument("--diffs", metavar="DIR", default=DIFFS,
+                         help=f"where to put diffs and regenerated files (default {paths.rel(DIFFS)})")
+    p_accept = sub.add_parser("accept", help="take the regenerated figures and PDF and rewrite the manifest")
+    p_accept.add_argument("--from", dest="source", metavar="DIR",
+                          help="a rebuilt copy of the project (default: this working tree)")
+    sub.add_parser("write", help="rewrite the manifest from the files in place")
+    args = parser.parse_args(argv)
+    if args.command == "check":
+        return check(args.against, args.diffs)
+    if args.command == "accept":
+        return accept(args.source)
+    try:
+        entries = write()
+    except FileNotFoundError as err:
+        print(f"error: {err}", file=sys.stderr)
+        return 1
+    print(f"{paths.rel(paths.MANIFEST)}: {len(entries)} files")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

@@ -1,0 +1,28 @@
+"""The cache of generated dual-axis code: loaded functions equal freshly generated ones."""
+
+import numpy as np
+
+from mems_accel import codegen, dual_axis
+from mems_accel.derivation import dual_axis as da
+
+
+def test_saved_code_reproduces_the_generated_functions(tmp_path):
+    path = tmp_path / "numeric.json"
+    da.save_numeric(path)
+    loaded = codegen.load(path, codegen.source_key(dual_axis._DERIVATION))
+    fresh = da.generate_numeric()
+    rng = np.random.default_rng(7)
+    p = [9.0, 10.0, 11.0, 12.0, 1.3, 1.1, 0.3, 0.2]
+    for _ in range(10):
+        q, u, r = rng.normal(size=3).tolist(), rng.normal(size=3).tolist(), rng.normal(size=9).tolist()
+        assert loaded.forcing(q, u, r, p) == fresh.forcing(q, u, r, p)
+        assert np.array_equal(loaded.mass_matrix(q, p), fresh.mass_matrix(q, p))
+        assert np.array_equal(loaded.lengths(q, r, p), fresh.lengths(q, r, p))
+        assert loaded.energy(q, u, p) == fresh.energy(q, u, p)
+
+
+def test_stale_or_missing_cache_is_ignored(tmp_path):
+    path = tmp_path / "numeric.json"
+    assert codegen.load(path, "any") is None
+    da.save_numeric(path)
+    assert codegen.load(path, "a different derivation") is None
