@@ -16,15 +16,16 @@ envvars:
 
 os.environ["PATH"] = os.pathsep.join([os.path.dirname(sys.executable), os.environ.get("PATH", "")])
 
-# Validate before any job runs.  Another configuration file is chosen with
-# `--config config=PATH` (read here, so a YAML error names its line) or `--configfile PATH`.
+# Validate before any job runs.  The file is config/config.yaml, or the one named with
+# `--config config=PATH` (read here, so a YAML error names its line), or `--configfile PATH`;
+# other `--config` values override single keys, e.g. --config sweep='{size: large}'.
 try:
-    if "config" in config:
-        _source = str(config["config"])
-        _raw = mconfig.read_yaml(_source)
+    if workflow.overwrite_configfiles:
+        _source, _raw = ", ".join(map(str, workflow.overwrite_configfiles)), dict(config)
     else:
-        _source = ", ".join(map(str, workflow.overwrite_configfiles)) or rel(paths.CONFIG)
-        _raw = config or mconfig.read_yaml(paths.CONFIG)
+        _overrides = dict(config)
+        _source = str(_overrides.pop("config", rel(paths.CONFIG)))
+        _raw = mconfig.merge(mconfig.read_yaml(_source), _overrides)
     _checked = mconfig.validate(_raw, source=_source)
 except mconfig.ConfigError as err:
     raise WorkflowError(str(err)) from None

@@ -103,3 +103,19 @@ def test_every_malformed_case_is_distinct_yaml():
     # The corpus is meant as a set of distinct configurations, each written as YAML.
     texts = {yaml.safe_dump(with_value(k, v)) for k, v, _ in MALFORMED}
     assert len(texts) == len(MALFORMED)
+
+
+def test_overrides_replace_single_keys_and_keep_the_rest():
+    base = default()
+    merged = config.merge(base, {"sweep": {"size": "large"}})
+    assert merged["sweep"]["size"] == "large"
+    assert merged["sweep"]["default"] == base["sweep"]["default"]
+    assert merged["single_axis"] == base["single_axis"]
+    assert base["sweep"]["size"] == "default"  # the base is not changed
+
+
+def test_sweep_switch_enlarges_the_grid():
+    from mems_accel import paths
+
+    cfg = config.validate(config.merge(default(), {"sweep": {"size": "large"}}))
+    assert len(paths.sweep_grid(cfg["sweep"])) > len(paths.sweep_grid(config.load()["sweep"]))

@@ -31,6 +31,17 @@ def read_yaml(path):
     return {} if data is None else data
 
 
+def merge(base, overrides):
+    """`base` with `overrides` laid over it, mapping by mapping (neither is changed)."""
+    merged = dict(base)
+    for key, value in overrides.items():
+        if isinstance(value, dict) and isinstance(merged.get(key), dict):
+            merged[key] = merge(merged[key], value)
+        else:
+            merged[key] = value
+    return merged
+
+
 def _key(error):
     parts = []
     for p in error.absolute_path:

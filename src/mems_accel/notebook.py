@@ -12,6 +12,7 @@ Command line (what the rules call)::
 """
 
 import argparse
+import base64
 import json
 import os
 import shutil
@@ -107,7 +108,6 @@ def _write(nb, ipynb, html):
     and the report's pandoc step gives MathML and embedded images instead.
     """
     import nbformat
-    from nbconvert import MarkdownExporter
 
     from mems_accel.report import render_html
 
@@ -115,11 +115,39 @@ def _write(nb, ipynb, html):
     tmp = Path(ipynb).with_name(f".{Path(ipynb).name}.tmp")
     nbformat.write(nb, tmp)
     os.replace(tmp, ipynb)  # a killed job leaves no half-written notebook
-    body, resources = MarkdownExporter().from_notebook_node(nb)
-    with tempfile.TemporaryDirectory() as tmp:
-        for name, data in resources.get("outputs", {}).items():
-            (Path(tmp) / name).write_bytes(data)
-        render_html(body, html, title=Path(ipynb).stem, resource_dir=tmp)
+    with tempfile.TemporaryDirectory() as folder:
+        render_html(_markdown(nb, Path(folder)), html, title=Path(ipynb).stem, resource_dir=folder)
+
+
+def _markdown(nb, folder):
+    """The notebook as Markdown: text cells as they are, code fenced, outputs after it.
+
+    Images are written to `folder`, where pandoc picks them up to embed them.
+    """
+    parts = []
+    for i, cell in enumerate(nb.cells):
+        if cell.cell_type == "markdown":
+            parts.append(cell.source)
+            continue
+        parts.append(f"```python\n{cell.source}\n```")
+        for j, out in enumerate(cell.get("outputs", [])):
+            parts.append(_output(out, folder / f"cell{i}_{j}.png"))
+    return "\n\n".join(p for p in parts if p) + "\n"
+
+
+def _output(out, image):
+    if out.get("output_type") == "stream":
+        return f"```\n{out['text'].rstrip()}\n```"
+    data = out.get("data", {})
+    if "image/png" in data:
+        image.write_bytes(base64.b64decode(data["image/png"]))
+        return f"![]({image.name})"
+    for kind in ("text/latex", "text/markdown"):
+        if kind in data:
+            return data[kind]
+    if "text/plain" in data:
+        return f"```\n{data['text/plain'].rstrip()}\n```"
+    return ""
 
 
 def main(argv=None):
