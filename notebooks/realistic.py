@@ -71,5 +71,5 @@ write_json(outputs["numbers"], {
     "m_ug": f"{p['m_kg'] * 1e9:g}",
     "k": f"${sci(k, 3)}$", "omega0": f"${sci(omega0, 3)}$",
     "per_g_pm": fixed(per_g * 1e12, 1),
-    "E_small": f"{p['E'][0]:g}", "best_zeta": f"{best[0]:g}", "best_khz": f"{best[2] / 1e3:.1f}",
+    "E_small": f"{p['E'][0]:g}", "E_small_percent": f"{100 * p['E'][0]:g} %", "n_zeta": str(len(p["zeta"])), "best_zeta": f"{best[0]:g}", "best_khz": f"{best[2] / 1e3:.1f}",
 })

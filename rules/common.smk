@@ -25,7 +25,7 @@ try:
     else:
         _overrides = dict(config)
         _source = str(_overrides.pop("config", rel(paths.CONFIG)))
-        _raw = mconfig.merge(mconfig.read_yaml(_source), _overrides)
+        _raw = mconfig.merge(mconfig.read_yaml(_source), mconfig.typed(_overrides))
     _checked = mconfig.validate(_raw, source=_source)
 except mconfig.ConfigError as err:
     raise WorkflowError(str(err)) from None

@@ -48,6 +48,23 @@ MALFORMED = [
     ("single_axis.atol", -1e-12, "single_axis.atol"),
     ("single_axis.error_target", "__import__('os').system('true')", "single_axis.error_target"),
     ("single_axis.stiffness", 1.0, "single_axis"),
+    ("linearity.E", [1.5], "linearity.E[0]"),
+    ("linearity.E", [0.0], "linearity.E[0]"),
+    ("linearity.E", [], "linearity.E"),
+    ("linearity.rtol", 0.0, "linearity.rtol"),
+    ("dual_axis.m", 0.0, "dual_axis.m"),
+    ("dual_axis.k", [10.0, 10.0], "dual_axis.k"),
+    ("dual_axis.k", -10.0, "dual_axis.k"),
+    ("dual_axis.d", 0.8, "dual_axis.d"),  # no room for the springs: d ≥ h/√2
+    ("dual_axis.spinning", {"gamma": 1.0}, "dual_axis"),  # unknown motion
+    ("dual_axis.stationary", {"t_end": 8.0, "q0": [[0.1, 0.0]]}, "dual_axis.stationary.q0[0]"),
+    ("dual_axis.damped", {"c": [-0.2]}, "dual_axis.damped.c[0]"),
+    ("dual_axis.atol", 0.0, "dual_axis.atol"),
+    ("realistic.f_res_hz", "42 kHz", "realistic.f_res_hz"),
+    ("sweep.size", "huge", "sweep.size"),
+    ("sweep.default", {"k": [10.0], "c": [0.0]}, "sweep.default.c[0]"),
+    ("sweep.scan_min", 2.0, "sweep.scan_min"),
+    ("sweep.E", 1.0, "sweep.E"),
 ]
 
 
@@ -99,6 +116,11 @@ def test_top_level_must_be_a_mapping():
         config.validate([1, 2, 3])
 
 
+def test_an_unknown_motion_is_named():
+    with pytest.raises(config.ConfigError, match="'spinning' was unexpected"):
+        config.validate(with_value("dual_axis.spinning", {"gamma": 1.0}))
+
+
 def test_every_malformed_case_is_distinct_yaml():
     # The corpus is meant as a set of distinct configurations, each written as YAML.
     texts = {yaml.safe_dump(with_value(k, v)) for k, v, _ in MALFORMED}
@@ -119,3 +141,8 @@ def test_sweep_switch_enlarges_the_grid():
 
     cfg = config.validate(config.merge(default(), {"sweep": {"size": "large"}}))
     assert len(paths.sweep_grid(cfg["sweep"])) > len(paths.sweep_grid(config.load()["sweep"]))
+
+
+def test_command_line_text_is_read_as_data_not_code():
+    assert config.typed({"a": {"b": "-1", "c": "2.0e-9", "d": "large"}}) == {"a": {"b": -1, "c": 2e-9, "d": "large"}}
+    assert config.typed({"x": "__import__('os')"}) == {"x": "__import__('os')"}

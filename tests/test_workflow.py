@@ -46,6 +46,19 @@ def test_built_tree_has_nothing_to_do():
     assert "Nothing to be done" in proc.stdout + proc.stderr
 
 
+@pytest.mark.slow
+def test_changing_one_parameter_reruns_only_what_depends_on_it():
+    """A new verification tolerance reruns the linearity step and what reads its results."""
+    if not (ROOT / ".snakemake").exists():
+        pytest.fail("build the report first with the README's setup command")
+    proc = run([*SNAKEMAKE, "--cores", "1", "--dry-run", "--config", "linearity={rtol: 2.0e-9}"])
+    assert proc.returncode == 0, proc.stderr
+    table = proc.stdout.split("Job stats:")[1].split("total")[0]
+    jobs = {line.split()[0] for line in table.splitlines()
+            if line.strip() and not line.startswith(("job", "-"))}
+    assert jobs == {"linearity", "errata", "report", "all"}, jobs
+
+
 def test_dag_is_rendered_without_graphviz():
     assert shutil.which  # the dot program is not needed: snakemake --dag prints text
     proc = run([*SNAKEMAKE, "--dag", "--cores", "1"])

@@ -42,6 +42,22 @@ def merge(base, overrides):
     return merged
 
 
+def typed(overrides):
+    """Command-line overrides with their text leaves read as YAML scalars: "-1" → -1.
+
+    Snakemake hands nested ``--config`` values over as strings; the safe loader turns them
+    into numbers, booleans or lists, never into code.
+    """
+    if isinstance(overrides, dict):
+        return {key: typed(value) for key, value in overrides.items()}
+    if isinstance(overrides, str):
+        try:
+            return yaml.safe_load(overrides)
+        except yaml.YAMLError:
+            return overrides
+    return overrides
+
+
 def _key(error):
     parts = []
     for p in error.absolute_path:
