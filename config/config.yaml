@@ -42,7 +42,7 @@ dual_axis:
   revolving: {gamma: 1.0, t_end: 20.0}
   revolving_spinning: {gammas: [1.0, 5.0], t_end: 20.0}
   damped: {c: [0.0, 0.2, 1.0], q0: [0.1, 0.05, 0.3], t_end: 20.0}
-  animation: {gamma: 5.0, frames: 80, fps: 10, snapshot_time: 2.0}
+  animation: {gamma: 5.0, frames: 60, fps: 8, snapshot_time: 2.0}
 
 realistic:
   device: ADXL1005

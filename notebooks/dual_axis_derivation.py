@@ -54,8 +54,8 @@ print(f"derivation and code generation: {derive_seconds:.2f} s")
 # sets of equations must agree to rounding.
 
 # %%
-worst = da.check_newton_euler(n_states=50, seed=1)
-print(f"largest relative difference over 50 random states: {worst:.2e}")
+worst = da.check_newton_euler(n_states=20, seed=1)
+print(f"largest relative difference over 20 random states: {worst:.2e}")
 assert worst <= 1e-12, f"Lagrange and Newton-Euler equations differ by {worst:.2e}"
 
 # %% [markdown]

@@ -25,6 +25,7 @@ import numpy as np
 from mems_accel import paths
 
 TARGETS = {"cold build": 30.0, "no-op rebuild": 2.0, "notebook overhead": 1.5}  # seconds
+BUILT_REPORT = ("paper/report.pdf", "paper/report.html")
 EMPTY_NOTEBOOK = '# %% tags=["parameters"]\nparams, inputs, outputs = {}, {}, {}\n\n# %%\nx = 1\n'
 
 
@@ -41,7 +42,7 @@ def _copy_project(dest):
                            check=True, capture_output=True, text=True).stdout.split()
     for name in files:
         src = paths.ROOT / name
-        if src.is_file() and not name.startswith(("figures/", "paper/report.")):
+        if src.is_file() and not (name.startswith("figures/") or name in BUILT_REPORT):
             (dest / name).parent.mkdir(parents=True, exist_ok=True)
             shutil.copy2(src, dest / name)
     return {"MEMS_ACCEL_ROOT": str(dest), "PYTHONPATH": str(dest / "src")}

@@ -24,6 +24,8 @@ from scipy.integrate import solve_ivp
 from scipy.linalg import eigh
 
 from mems_accel import codegen, paths
+from mems_accel._validate import positive as _positive
+from mems_accel._validate import times
 
 # The generated functions as the workflow's dual-axis derivation step saved them.
 NUMERIC_CACHE = paths.RESULTS / "dual_axis_derivation" / "numeric.json"
@@ -56,16 +58,8 @@ PSI = np.array([-1.0, 1.0, 3.0, 5.0]) * np.pi / 4  # vertex angles ψ_j in the b
 # ---------------------------------------------------------------------------------------------
 
 
-def _positive(name, value):
-    """`value` as a float, checked finite and > 0."""
-    value = float(value)
-    if not (math.isfinite(value) and value > 0):
-        raise ValueError(f"`{name}` must be positive, got {value:g}")
-    return value
-
-
 def _nonnegative(name, value):
-    """`value` as a float array, checked finite and ≥ 0."""
+    """`value` as a float array, checked finite and ≥ 0 (k may be one value or four)."""
     value = np.asarray(value, dtype=float)
     if not np.all(np.isfinite(value)) or np.any(value < 0):
         raise ValueError(f"`{name}` must be non-negative, got {value.tolist()}")
@@ -91,14 +85,6 @@ def parameters(k=10.0, m=1.0, h=1.0, d=0.3, c=0.0):
         raise ValueError(f"`d` must be less than h/√2 = {h / math.sqrt(2):.6g}, got {d:g}")
     c = float(_nonnegative("c", c))
     return np.array([*k, m, h, d, c])
-
-
-def _times(t):
-    """Sample times as a 1-D strictly increasing float array of at least two points."""
-    t = np.asarray(t, dtype=float)
-    if t.ndim != 1 or t.size < 2 or not np.all(np.isfinite(t)) or np.any(np.diff(t) <= 0):
-        raise ValueError("`t` must be a 1-D strictly increasing array of at least 2 finite times")
-    return t
 
 
 def _vector3(name, value):
@@ -358,7 +344,7 @@ def simulate(motion, t, q0=(0, 0, 0), qdot0=(0, 0, 0), gamma=1.0, k=10.0, m=1.0,
         If the integrator fails; no truncated trajectory is ever returned.
     """
     p = parameters(k, m, h, d, c)
-    t = _times(t)
+    t = times("t", t)
     x0 = np.concatenate([_vector3("q0", q0), _vector3("qdot0", qdot0)])
     rtol, atol = _positive("rtol", rtol), _positive("atol", atol)
     rhs = make_rhs(motion, gamma)  # validates motion and gamma

@@ -77,17 +77,30 @@ def _failure(source, nb):
 
 def execute(source, params, inputs, outputs, ipynb, html, timeout=600):
     """Execute notebook `source` with the given parameters; write `ipynb` and `html`."""
+    from jupyter_client.manager import KernelManager
+
+    # Local sockets in a private folder: concurrent jobs never share an address.  The kernel
+    # is started first, so that it boots while this process reads the notebook.
+    sockets = tempfile.mkdtemp(prefix="mems-accel-kernel-")
+    km = KernelManager(kernel_name="python3", transport="ipc", ip=os.path.join(sockets, "kernel"))
+    km.start_kernel()
+    try:
+        nb = _run(source, km, params, inputs, outputs, timeout)
+    finally:
+        km.shutdown_kernel(now=True)  # the client does not own a kernel it was handed
+        shutil.rmtree(sockets, ignore_errors=True)
+    _write(nb, ipynb, html)
+
+
+def _run(source, km, params, inputs, outputs, timeout):
+    """Execute the notebook in the started kernel `km`; return it with its outputs."""
     import jupytext
     import nbformat
-    from jupyter_client.manager import KernelManager
     from nbclient import NotebookClient
     from nbclient.exceptions import CellExecutionError
 
     nb = jupytext.read(source)
     _inject(nb, _injected_cell(params, inputs, outputs))
-    # Local sockets in a private folder: concurrent jobs never share an address.
-    sockets = tempfile.mkdtemp(prefix="mems-accel-kernel-")
-    km = KernelManager(kernel_name="python3", transport="ipc", ip=os.path.join(sockets, "kernel"))
     client = NotebookClient(nb, km=km, timeout=timeout, resources={"metadata": {"path": str(paths.ROOT)}})
     try:
         client.execute()
@@ -96,9 +109,7 @@ def execute(source, params, inputs, outputs, ipynb, html, timeout=600):
         failed.parent.mkdir(parents=True, exist_ok=True)
         nbformat.write(nb, failed)
         raise NotebookFailed(_failure(source, nb) + f"\n  executed notebook kept at {failed}") from None
-    finally:
-        shutil.rmtree(sockets, ignore_errors=True)
-    _write(nb, ipynb, html)
+    return nb
 
 
 def _write(nb, ipynb, html):
