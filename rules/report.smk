@@ -28,9 +28,10 @@ rule rulegraph:
         "rules/notebooks.smk",
         "rules/report.smk",
         rel(paths.PACKAGE / "paths.py"),
+        rel(paths.PACKAGE / "dag.py"),
     output:
         rel(paths.RESULTS / "workflow" / "rulegraph.dot"),
     log:
         "logs/rulegraph.log",
     shell:
-        "python -m snakemake --rulegraph --nolock --quiet all > {output} 2> >(tee {log} >&2)"
+        "python -m snakemake --rulegraph --nolock --quiet all 2> >(tee {log} >&2) | python -m mems_accel.dag > {output}"

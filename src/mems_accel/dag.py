@@ -55,3 +55,18 @@ def draw(ax, nodes, edges, labels=None):
     ax.set_ylim(min(ys) - 0.6, max(ys) + 0.6)
     ax.axis("off")
     return pos
+
+
+def normalise(dot):
+    """The same graph with its edges in a fixed order: Snakemake prints them in any order."""
+    lines = [line.rstrip() for line in dot.splitlines()]
+    edges = sorted(line for line in lines if EDGE.match(line))
+    rest = [line for line in lines if not EDGE.match(line)]
+    close = len(rest) - 1 - rest[::-1].index("}")
+    return "\n".join(rest[:close] + edges + rest[close:]) + "\n"
+
+
+if __name__ == "__main__":
+    import sys
+
+    sys.stdout.write(normalise(sys.stdin.read()))
