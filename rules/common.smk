@@ -68,7 +68,6 @@ def nb_spec(name):
 NOTEBOOK_SHELL = "python -m mems_accel.notebook {params.name} --spec {params.spec:q} 2> >(tee {log} >&2)"
 
 
-
 _BUILD_LOCK = []  # holds the open lock file for the life of the build
 
 

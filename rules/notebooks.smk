@@ -1,5 +1,6 @@
 # One rule per notebook, named after it: single axis (derivation, sinusoidal, polynomial),
-# linearity, dual axis (derivation, simulation, animation) and the model drawings.
+# linearity, dual axis (derivation, simulation, animation), the realistic device, the errata,
+# the workflow graph, the sweep's gathering step and the model drawings.
 # mems_accel.paths.NOTEBOOK_IO says what each reads and writes and which config it uses,
 # so a notebook opened by hand gets the same paths and parameters.
 

@@ -59,6 +59,30 @@ def test_changing_one_parameter_reruns_only_what_depends_on_it():
     assert jobs == {"linearity", "errata", "report", "all"}, jobs
 
 
+def test_a_second_build_in_the_same_folder_is_refused_while_the_first_runs(tmp_path):
+    """The build lock is an flock: held while a build runs, gone when its process ends."""
+    import fcntl
+    import subprocess
+
+    files = subprocess.run(["git", "ls-files"], cwd=ROOT, check=True, capture_output=True, text=True).stdout.split()
+    for name in files:
+        if name.startswith(("Snakefile", "rules/", "config/", "profiles/", "src/", "notebooks/", "paper/")):
+            (tmp_path / name).parent.mkdir(parents=True, exist_ok=True)
+            shutil.copy2(ROOT / name, tmp_path / name)
+    env = {"MEMS_ACCEL_ROOT": str(tmp_path), "PYTHONPATH": str(tmp_path / "src")}
+    target = [*SNAKEMAKE, "--cores", "1", "results/workflow/rulegraph.dot"]
+    (tmp_path / ".snakemake").mkdir()
+    with open(tmp_path / ".snakemake" / "build.lock", "w") as held:
+        fcntl.flock(held, fcntl.LOCK_EX | fcntl.LOCK_NB)  # a build in progress
+        blocked = run(target, cwd=tmp_path, env=env)
+    assert blocked.returncode != 0
+    assert "another build is running" in blocked.stdout + blocked.stderr
+    assert not (tmp_path / "results" / "workflow" / "rulegraph.dot").exists()
+    freed = run(target, cwd=tmp_path, env=env)  # the holder is gone: the build goes ahead
+    assert freed.returncode == 0, freed.stderr[-2000:]
+    assert "digraph" in (tmp_path / "results" / "workflow" / "rulegraph.dot").read_text()
+
+
 def test_dag_is_rendered_without_graphviz():
     assert shutil.which  # the dot program is not needed: snakemake --dag prints text
     proc = run([*SNAKEMAKE, "--dag", "--cores", "1"])
