@@ -10,6 +10,7 @@ import re
 
 LATEX = re.compile(r"\\[A-Za-z]+")  # a control sequence: the field is LaTeX
 TEXT = re.compile(r"\\text\{([^{}]*)\}")
+SPACING = re.compile(r"^\s*(\\[ ,;:!]|\\q?quad)+|(\\[ ,;:!]|\\q?quad)+\s*$")  # spacing at a piece's ends
 MARKDOWN = re.compile(r"([\\*_{}\[\]<>|$#^~])")  # backticks stay: code spans are wanted
 
 
@@ -19,7 +20,7 @@ def cell(text, math=True):
     if math and LATEX.search(text):
         # Text inside math does not wrap in a table cell: let it out as ordinary text.
         pieces = TEXT.split(text)  # math, text, math, text, ...
-        out = [f"${p.strip()}$" if i % 2 == 0 else p.strip() for i, p in enumerate(pieces)]
+        out = [f"${SPACING.sub('', p).strip()}$" if i % 2 == 0 else p.strip() for i, p in enumerate(pieces)]
         return " ".join(p for p in out if p not in ("", "$$"))
     parts = text.split("`")  # odd-numbered parts are code spans, left as they are
     return "`".join(p if i % 2 else MARKDOWN.sub(r"\\\1", p) for i, p in enumerate(parts))
