@@ -11,12 +11,13 @@ import hashlib
 import inspect
 import json
 import math
-import os
 from importlib.metadata import version
 from pathlib import Path
 from types import SimpleNamespace
 
 import numpy as np
+
+from mems_accel.results import atomic_write
 
 # What lambdify's "math" and "numpy" printers expect to find by name.
 _NAMESPACES = {
@@ -36,11 +37,7 @@ def save(path, key, functions):
     """Write `functions` ({name: (lambdified function, "math" or "numpy")}) to `path`."""
     data = {"key": key, "functions": {name: {"namespace": ns, "source": inspect.getsource(fn)}
                                       for name, (fn, ns) in functions.items()}}
-    path = Path(path)
-    path.parent.mkdir(parents=True, exist_ok=True)
-    tmp = path.with_name(f".{path.name}.tmp")
-    tmp.write_text(json.dumps(data, indent=1, sort_keys=True))
-    os.replace(tmp, path)
+    atomic_write(path, json.dumps(data, indent=1, sort_keys=True))
 
 
 def load(path, key):

@@ -18,7 +18,6 @@ Command line::
 """
 
 import argparse
-import os
 import re
 import subprocess
 import sys
@@ -27,7 +26,7 @@ from dataclasses import dataclass, field
 from pathlib import Path
 
 from mems_accel import paths
-from mems_accel.results import read_json
+from mems_accel.results import atomic_write, read_json
 
 PLACEHOLDER = re.compile(r"\{\{(eq|num|ref|tab):([A-Za-z0-9_]+)\.([A-Za-z0-9_-]+)\}\}")
 FIGURE = re.compile(r"^!\[(?P<caption>.*)\]\((?P<path>[^)]+)\)\{#(?P<id>fig-[A-Za-z0-9_-]+)[^}]*\}\s*$")
@@ -135,14 +134,6 @@ def pandoc(args, text, cwd=None):
     return proc.stdout
 
 
-def _atomic_write(path, data):
-    path = Path(path)
-    path.parent.mkdir(parents=True, exist_ok=True)
-    tmp = path.with_name(f".{path.name}.tmp")
-    tmp.write_bytes(data if isinstance(data, bytes) else data.encode())
-    os.replace(tmp, path)
-
-
 def render_pdf(markdown, pdf, template=paths.PAPER / "template.typ"):
     """Markdown → Typst (pandoc) → PDF (typst), with no system fonts and no date."""
     import typst
@@ -152,7 +143,7 @@ def render_pdf(markdown, pdf, template=paths.PAPER / "template.typ"):
         typ = Path(tmp) / "report.typ"
         typ.write_text(source)
         data = typst.compile(str(typ), root="/", ignore_system_fonts=True)
-    _atomic_write(pdf, data)
+    atomic_write(pdf, data)
 
 
 def render_html(markdown, html, css=paths.PAPER / "report.css", title="report", resource_dir=None):
@@ -162,7 +153,7 @@ def render_html(markdown, html, css=paths.PAPER / "report.css", title="report", 
     _offline(markdown, html)  # before pandoc, which would try to fetch it
     page = pandoc(args, markdown, cwd=resource_dir)
     _offline(page, html)
-    _atomic_write(html, page)
+    atomic_write(html, page)
 
 
 def _offline(text, html):

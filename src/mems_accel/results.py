@@ -11,14 +11,19 @@ import os
 from pathlib import Path
 
 
-def write_json(path, data):
-    """Write `data` as sorted, indented JSON to `path` atomically."""
+def atomic_write(path, data):
+    """Write `data` (bytes or text) to `path` through a temporary file and a rename."""
     path = Path(path)
     path.parent.mkdir(parents=True, exist_ok=True)
     tmp = path.with_name(f".{path.name}.tmp")
-    tmp.write_text(json.dumps(data, indent=1, sort_keys=True, ensure_ascii=False) + "\n")
+    tmp.write_bytes(data if isinstance(data, bytes) else data.encode())
     os.replace(tmp, path)
     return path
+
+
+def write_json(path, data):
+    """Write `data` as sorted, indented JSON to `path` atomically."""
+    return atomic_write(path, json.dumps(data, indent=1, sort_keys=True, ensure_ascii=False) + "\n")
 
 
 def read_json(path):
