@@ -22,47 +22,13 @@ import pytest
 
 from conftest import ROOT, SNAKEMAKE
 from mems_accel import manifest, paths
+from mems_accel.manifest import env_for, outputs_to_rebuild, project_copy  # noqa: F401 (test_faults)
 
 MANIFEST_CLI = [sys.executable, "-m", "mems_accel.manifest"]
 LOOPBACK_PROXY = "http://127.0.0.1:9"  # the discard port: nothing listens, nothing leaves
 
 
 # --- helpers shared with test_faults.py ------------------------------------------------------
-
-def outputs_to_rebuild():
-    """What a clean build must write itself: every figure, and the report PDF and HTML."""
-    return {*manifest.expected_files(), paths.rel(paths.PAPER / "report.html")}
-
-
-def project_copy(dest):
-    """Copy the project's sources (tracked and new, unignored files) to `dest`, without built outputs.
-
-    The committed figures and report are left out so the build has to make them again
-    (Snakemake skips a job whose outputs exist, even if the intermediate results are gone).
-    """
-    listed = subprocess.run(["git", "ls-files", "-z", "--cached", "--others", "--exclude-standard"],
-                            cwd=ROOT, capture_output=True, check=True).stdout.decode()
-    skip = outputs_to_rebuild()
-    figures = paths.rel(paths.FIGURES)
-    dest = Path(dest)
-    for name in filter(None, listed.split("\0")):
-        src = ROOT / name
-        in_figures = Path(name).parent.as_posix() == figures
-        if name in skip or (in_figures and Path(name).name != paths.MANIFEST.name):
-            continue
-        if src.is_symlink() or not src.is_file():  # deleted in the working tree, or a socket
-            continue
-        (dest / name).parent.mkdir(parents=True, exist_ok=True)
-        shutil.copy2(src, dest / name)
-    return dest
-
-
-def env_for(root, **extra):
-    """The environment in which `root`'s own code runs, with `root` as the project root."""
-    env = {k: v for k, v in os.environ.items() if k not in ("MEMS_ACCEL_ROOT", "PYTHONPATH")}
-    env.update(MEMS_ACCEL_ROOT=str(root), PYTHONPATH=str(Path(root) / "src"), **extra)
-    return env
-
 
 def offline(cmd, env):
     """`cmd` and `env` so that no network is reachable: a loopback proxy, and, where the

@@ -1,6 +1,5 @@
 """The workflow as a user runs it: bad configs stop it early, a built tree has nothing to do."""
 
-import shutil
 
 import pytest
 import yaml
@@ -62,14 +61,11 @@ def test_changing_one_parameter_reruns_only_what_depends_on_it():
 def test_a_second_build_in_the_same_folder_is_refused_while_the_first_runs(tmp_path):
     """The build lock is an flock: held while a build runs, gone when its process ends."""
     import fcntl
-    import subprocess
 
-    files = subprocess.run(["git", "ls-files"], cwd=ROOT, check=True, capture_output=True, text=True).stdout.split()
-    for name in files:
-        if name.startswith(("Snakefile", "rules/", "config/", "profiles/", "src/", "notebooks/", "paper/")):
-            (tmp_path / name).parent.mkdir(parents=True, exist_ok=True)
-            shutil.copy2(ROOT / name, tmp_path / name)
-    env = {"MEMS_ACCEL_ROOT": str(tmp_path), "PYTHONPATH": str(tmp_path / "src")}
+    from mems_accel import manifest
+
+    manifest.project_copy(tmp_path)
+    env = manifest.env_for(tmp_path)
     target = [*SNAKEMAKE, "--cores", "1", "results/workflow/rulegraph.dot"]
     (tmp_path / ".snakemake").mkdir()
     with open(tmp_path / ".snakemake" / "build.lock", "w") as held:
@@ -84,6 +80,5 @@ def test_a_second_build_in_the_same_folder_is_refused_while_the_first_runs(tmp_p
 
 
 def test_dag_is_rendered_without_graphviz():
-    assert shutil.which  # the dot program is not needed: snakemake --dag prints text
     proc = run([*SNAKEMAKE, "--dag", "--cores", "1"])
     assert proc.returncode == 0 and "digraph" in proc.stdout

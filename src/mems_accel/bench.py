@@ -22,30 +22,17 @@ from pathlib import Path
 
 import numpy as np
 
-from mems_accel import paths
+from mems_accel import manifest, paths
 
 TARGETS = {"cold build": 30.0, "no-op rebuild": 2.0, "notebook overhead": 1.5}  # seconds
-BUILT_REPORT = ("paper/report.pdf", "paper/report.html")
 EMPTY_NOTEBOOK = '# %% tags=["parameters"]\nparams, inputs, outputs = {}, {}, {}\n\n# %%\nx = 1\n'
 
 
 def _wall(cmd, cwd, env=None):
     start = time.perf_counter()
-    subprocess.run(cmd, cwd=cwd, env={**os.environ, **(env or {})}, check=True,
+    subprocess.run(cmd, cwd=cwd, env=env, check=True,
                    stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
     return time.perf_counter() - start
-
-
-def _copy_project(dest):
-    """The project's files as git knows them, without results, figures or the built report."""
-    files = subprocess.run(["git", "ls-files", "-co", "--exclude-standard"], cwd=paths.ROOT,
-                           check=True, capture_output=True, text=True).stdout.split()
-    for name in files:
-        src = paths.ROOT / name
-        if src.is_file() and not (name.startswith("figures/") or name in BUILT_REPORT):
-            (dest / name).parent.mkdir(parents=True, exist_ok=True)
-            shutil.copy2(src, dest / name)
-    return {"MEMS_ACCEL_ROOT": str(dest), "PYTHONPATH": str(dest / "src")}
 
 
 def builds(runs):
@@ -53,8 +40,8 @@ def builds(runs):
     snakemake = [sys.executable, "-m", "snakemake", "--cores", "2"]
     cold, noop, rules = [], [], {}
     for _ in range(runs):
-        tmp = Path(tempfile.mkdtemp(prefix="mems-accel-bench-"))
-        env = _copy_project(tmp)
+        tmp = manifest.project_copy(Path(tempfile.mkdtemp(prefix="mems-accel-bench-")))
+        env = manifest.env_for(tmp)
         cold.append(_wall(snakemake, tmp, env))
         rules = _rule_times(tmp / "benchmarks")
         noop = [_wall(snakemake, tmp, env) for _ in range(runs)]

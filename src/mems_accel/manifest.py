@@ -29,6 +29,7 @@ from dataclasses import dataclass
 from pathlib import Path
 
 from mems_accel import paths
+from mems_accel.results import atomic_write
 
 REPORT_PDF = paths.PAPER / "report.pdf"
 DIFFS = paths.RESULTS / "figure-diffs"
@@ -83,12 +84,39 @@ def format_manifest(entries):
     return "".join(f"{entries[name]}  {name}\n" for name in sorted(entries))
 
 
-def _atomic_write(path, data):
-    path = Path(path)
-    path.parent.mkdir(parents=True, exist_ok=True)
-    tmp = path.with_name(f".{path.name}.tmp")
-    tmp.write_bytes(data)
-    os.replace(tmp, path)
+def outputs_to_rebuild():
+    """What a clean build must write itself: every figure, and the report PDF and HTML."""
+    return {*expected_files(), paths.rel(paths.PAPER / "report.html")}
+
+
+def project_copy(dest):
+    """Copy the project's sources (tracked and new, unignored files) to `dest`, without built outputs.
+
+    The committed figures and report are left out so the build has to make them again
+    (Snakemake skips a job whose outputs exist, even if the intermediate results are gone).
+    """
+    listed = subprocess.run(["git", "ls-files", "-z", "--cached", "--others", "--exclude-standard"],
+                            cwd=paths.ROOT, capture_output=True, check=True).stdout.decode()
+    skip = outputs_to_rebuild()
+    figures = paths.rel(paths.FIGURES)
+    dest = Path(dest)
+    for name in filter(None, listed.split("\0")):
+        src = paths.ROOT / name
+        in_figures = Path(name).parent.as_posix() == figures
+        if name in skip or (in_figures and Path(name).name != paths.MANIFEST.name):
+            continue
+        if src.is_symlink() or not src.is_file():  # deleted in the working tree, or a socket
+            continue
+        (dest / name).parent.mkdir(parents=True, exist_ok=True)
+        shutil.copy2(src, dest / name)
+    return dest
+
+
+def env_for(root, **extra):
+    """The environment in which `root`'s own code runs, with `root` as the project root."""
+    env = {k: v for k, v in os.environ.items() if k not in ("MEMS_ACCEL_ROOT", "PYTHONPATH")}
+    env.update(MEMS_ACCEL_ROOT=str(root), PYTHONPATH=str(Path(root) / "src"), **extra)
+    return env
 
 
 def _strays(root, listed):
@@ -255,7 +283,7 @@ def write(root=paths.ROOT):
     if missing:
         raise FileNotFoundError("build first; missing: " + ", ".join(missing))
     entries = {n: digest(root / n) for n in expected_files()}
-    _atomic_write(paths.MANIFEST, format_manifest(entries).encode())
+    atomic_write(paths.MANIFEST, format_manifest(entries))
     return entries
 
 
@@ -270,7 +298,7 @@ def accept(source=None):
     old = read_manifest() if paths.MANIFEST.exists() else {}
     if src != paths.ROOT.resolve():
         for name in names:
-            _atomic_write(paths.ROOT / name, (src / name).read_bytes())
+            atomic_write(paths.ROOT / name, (src / name).read_bytes())
     for name in _strays(paths.ROOT, set(names)):
         (paths.ROOT / name).unlink()
         print(f"removed {name}: no workflow output")
