@@ -1,16 +1,3 @@
-# ---
-# jupyter:
-#   jupytext:
-#     formats: py:percent
-#     text_representation:
-#       extension: .py
-#       format_name: percent
-#   kernelspec:
-#     display_name: Python 3
-#     language: python
-#     name: python3
-# ---
-
 # %% [markdown]
 # # Dual-axis accelerometer in the inertial frame: snapshot and animation
 #
@@ -21,17 +8,22 @@
 # show the proof mass in red.
 
 # %% tags=["parameters"]
-# Defaults for working by hand; under the workflow a cell injected below replaces them.
-from mems_accel.notebook import defaults
+# Defaults for working by hand; under the workflow an injected cell takes this one's place.
+from mems_accel.pipeline.notebook import defaults
 
+workflow = False  # the workflow's injected cell sets True
 params, inputs, outputs = defaults("dual_axis_animation")
 
 # %%
 import numpy as np
 from matplotlib.animation import FuncAnimation, PillowWriter
 
-from mems_accel import dual_axis, schematics, style
-from mems_accel.results import fixed, write_json
+from mems_accel import dual_axis
+from mems_accel.figures import schematics, style
+from mems_accel.pipeline.results import fixed, write_json
+from mems_accel.pipeline import codegen
+
+codegen.load_dual_axis(inputs["numeric"], required=workflow)  # the derivation step's code
 
 p, anim = params["dual_axis"], params["dual_axis"]["animation"]
 t = np.linspace(0.0, p["revolving_spinning"]["t_end"], p["n_t"])
@@ -57,7 +49,7 @@ def frame_axes(ax):
 i = int(np.searchsorted(t, anim["snapshot_time"]))
 fig, ax = style.figure(figsize=(4.4, 4.4))
 ax.plot(*path[:, : i + 1], color="C1", lw=0.8, label="path of the proof mass")
-schematics.dual_axis(ax, *dual_axis.vertices(run, i), centre=run.packaging[:2, i], broken=broken[i])
+schematics.draw_dual_axis(ax, *dual_axis.vertices(run, i), centre=run.packaging[:2, i], broken=broken[i])
 ax.set_title(f"$t = {t[i]:.2f}$ s" + (" (model broken down)" if broken[i] else ""))
 frame_axes(ax)
 ax.legend(loc="lower left", fontsize=7)
@@ -75,7 +67,7 @@ frame_axes(ax)
 ax.axis("off")  # no ticks to redraw in every frame: the drawing moves, the frame stays
 trail = ax.plot([], [], color="C1", lw=0.7)[0]
 label = ax.text(0.03, 0.97, "", transform=ax.transAxes, va="top", fontsize=8)
-drawing = schematics.dual_axis(ax, *dual_axis.vertices(run, 0), centre=run.packaging[:2, 0])
+drawing = schematics.draw_dual_axis(ax, *dual_axis.vertices(run, 0), centre=run.packaging[:2, 0])
 
 
 def draw(n):

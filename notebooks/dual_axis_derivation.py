@@ -1,16 +1,3 @@
-# ---
-# jupyter:
-#   jupytext:
-#     formats: py:percent
-#     text_representation:
-#       extension: .py
-#       format_name: percent
-#   kernelspec:
-#     display_name: Python 3
-#     language: python
-#     name: python3
-# ---
-
 # %% [markdown]
 # # Dual-axis accelerometer: the derivation and its cross-check
 #
@@ -22,9 +9,10 @@
 # independently, from Newton–Euler: the forces and torques of the four spring-dampers.
 
 # %% tags=["parameters"]
-# Defaults for working by hand; under the workflow a cell injected below replaces them.
-from mems_accel.notebook import defaults
+# Defaults for working by hand; under the workflow an injected cell takes this one's place.
+from mems_accel.pipeline.notebook import defaults
 
+workflow = False  # the workflow's injected cell sets True
 params, inputs, outputs = defaults("dual_axis_derivation")
 
 # %%
@@ -35,7 +23,8 @@ from IPython.display import Math, display
 
 from mems_accel import dual_axis
 from mems_accel.derivation import dual_axis as da
-from mems_accel.results import fixed, sci, write_json
+from mems_accel.pipeline import codegen
+from mems_accel.pipeline.results import fixed, sci, write_json
 
 p = params["dual_axis"]
 start = time.perf_counter()
@@ -83,7 +72,7 @@ for e in errata:
 assert all(e["passed"] for e in errata), [e["id"] for e in errata if not e["passed"]]
 
 # %%
-da.save_numeric(outputs["numeric"])  # later steps load the generated code from here
+codegen.save_dual_axis(outputs["numeric"])  # later steps load the generated code from here
 write_json(outputs["equations"], equations)
 write_json(outputs["errata"], {"errata": errata})
 write_json(outputs["numbers"], {

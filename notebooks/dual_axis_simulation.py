@@ -1,16 +1,3 @@
-# ---
-# jupyter:
-#   jupytext:
-#     formats: py:percent
-#     text_representation:
-#       extension: .py
-#       format_name: percent
-#   kernelspec:
-#     display_name: Python 3
-#     language: python
-#     name: python3
-# ---
-
 # %% [markdown]
 # # Dual-axis accelerometer: simulations
 #
@@ -22,9 +9,10 @@
 # if it were physical.
 
 # %% tags=["parameters"]
-# Defaults for working by hand; under the workflow a cell injected below replaces them.
-from mems_accel.notebook import defaults
+# Defaults for working by hand; under the workflow an injected cell takes this one's place.
+from mems_accel.pipeline.notebook import defaults
 
+workflow = False  # the workflow's injected cell sets True
 params, inputs, outputs = defaults("dual_axis_simulation")
 
 # %%
@@ -32,8 +20,12 @@ import csv
 
 import numpy as np
 
-from mems_accel import dual_axis, plotting, style
-from mems_accel.results import fixed, sci, write_json
+from mems_accel import dual_axis
+from mems_accel.figures import plotting, style
+from mems_accel.pipeline.results import fixed, sci, write_json
+from mems_accel.pipeline import codegen
+
+codegen.load_dual_axis(inputs["numeric"], required=workflow)  # the derivation step's code
 
 p = params["dual_axis"]
 model = {key: p[key] for key in ("k", "m", "h", "d")}

@@ -1,16 +1,3 @@
-# ---
-# jupyter:
-#   jupytext:
-#     formats: py:percent
-#     text_representation:
-#       extension: .py
-#       format_name: percent
-#   kernelspec:
-#     display_name: Python 3
-#     language: python
-#     name: python3
-# ---
-
 # %% [markdown]
 # # Errata of the source report
 #
@@ -21,9 +8,10 @@
 # upper bound, and the polynomial motion that "stops" at $x = A$.
 
 # %% tags=["parameters"]
-# Defaults for working by hand; under the workflow a cell injected below replaces them.
-from mems_accel.notebook import defaults
+# Defaults for working by hand; under the workflow an injected cell takes this one's place.
+from mems_accel.pipeline.notebook import defaults
 
+workflow = False  # the workflow's injected cell sets True
 params, inputs, outputs = defaults("errata")
 
 # %%
@@ -31,9 +19,10 @@ import csv
 
 import sympy as sm
 
-from mems_accel import errata, forcing
+from mems_accel.checks import errata
+from mems_accel import forcing
 from mems_accel.derivation.single_axis import A_f, t
-from mems_accel.results import read_json, write_json
+from mems_accel.pipeline.results import read_json, write_json
 
 rows = errata.single_axis_rows(read_json(inputs["single_axis"]))
 rows += errata.listed_rows("dual_axis_derivation", read_json(inputs["dual_axis"]))

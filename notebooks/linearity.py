@@ -1,16 +1,3 @@
-# ---
-# jupyter:
-#   jupytext:
-#     formats: py:percent
-#     text_representation:
-#       extension: .py
-#       format_name: percent
-#   kernelspec:
-#     display_name: Python 3
-#     language: python
-#     name: python3
-# ---
-
 # %% [markdown]
 # # The linear operating range, verified
 #
@@ -23,9 +10,10 @@
 # the two are compared.  The seed's claims about damping are tested against the exact result.
 
 # %% tags=["parameters"]
-# Defaults for working by hand; under the workflow a cell injected below replaces them.
-from mems_accel.notebook import defaults
+# Defaults for working by hand; under the workflow an injected cell takes this one's place.
+from mems_accel.pipeline.notebook import defaults
 
+workflow = False  # the workflow's injected cell sets True
 params, inputs, outputs = defaults("linearity")
 
 # %%
@@ -33,9 +21,10 @@ import csv
 
 import numpy as np
 
-from mems_accel import linearity, style
+from mems_accel import linearity
+from mems_accel.figures import style
 from mems_accel.derivation import linearity as derivation
-from mems_accel.results import fixed, sci, write_json
+from mems_accel.pipeline.results import fixed, sci, write_json
 
 sa, p = params["single_axis"], params["linearity"]
 seed_omega0 = [float(np.sqrt(k / sa["m"])) for k in sa["k"]]  # ω₀ = √(k/m) [rad/s]

@@ -1,16 +1,3 @@
-# ---
-# jupyter:
-#   jupytext:
-#     formats: py:percent
-#     text_representation:
-#       extension: .py
-#       format_name: percent
-#   kernelspec:
-#     display_name: Python 3
-#     language: python
-#     name: python3
-# ---
-
 # %% [markdown]
 # # A commercial-grade accelerometer in SI units
 #
@@ -19,16 +6,18 @@
 # per $g$, and the linear operating range for a few bands $E$ and damping ratios.
 
 # %% tags=["parameters"]
-# Defaults for working by hand; under the workflow a cell injected below replaces them.
-from mems_accel.notebook import defaults
+# Defaults for working by hand; under the workflow an injected cell takes this one's place.
+from mems_accel.pipeline.notebook import defaults
 
+workflow = False  # the workflow's injected cell sets True
 params, inputs, outputs = defaults("realistic")
 
 # %%
 import numpy as np
 
-from mems_accel import linearity, style
-from mems_accel.results import fixed, sci, write_json
+from mems_accel import linearity
+from mems_accel.figures import style
+from mems_accel.pipeline.results import fixed, sci, write_json
 
 p = params["realistic"]
 omega0 = 2 * np.pi * p["f_res_hz"]  # ω₀ [rad/s]

@@ -1,16 +1,3 @@
-# ---
-# jupyter:
-#   jupytext:
-#     formats: py:percent
-#     text_representation:
-#       extension: .py
-#       format_name: percent
-#   kernelspec:
-#     display_name: Python 3
-#     language: python
-#     name: python3
-# ---
-
 # %% [markdown]
 # # Model drawings
 #
@@ -21,29 +8,31 @@
 # illustrative displaced state.
 
 # %% tags=["parameters"]
-# Defaults for working by hand; under the workflow a cell injected below replaces them.
-from mems_accel.notebook import defaults
+# Defaults for working by hand; under the workflow an injected cell takes this one's place.
+from mems_accel.pipeline.notebook import defaults
 
+workflow = False  # the workflow's injected cell sets True
 params, inputs, outputs = defaults("schematics")
 
 # %%
 import numpy as np
 
-from mems_accel import dual_axis, schematics, style
+from mems_accel import dual_axis
+from mems_accel.figures import schematics, style
 
 p = params["dual_axis"]
 # An illustrative displaced state, a fraction of the packaging: q₁, q₂ [m], q₃ [rad].
 q_shown = np.array([0.12, 0.06, 0.35]) * np.array([p["h"], p["h"], 1.0])
 
 fig, ax = style.figure(figsize=(4.0, 2.4))
-geometry = schematics.single_axis(ax, h=p["h"], q1=q_shown[0])
+geometry = schematics.draw_single_axis(ax, h=p["h"], q1=q_shown[0])
 print(geometry)
 style.savefig(fig, outputs["single_axis_schematic"])
 
 # %%
 alpha, beta = dual_axis.vertices_at(q_shown, h=p["h"], d=p["d"])
 fig, ax = style.figure(figsize=(3.6, 3.6))
-schematics.dual_axis(ax, alpha, beta, centre=(0.0, 0.0))
+schematics.draw_dual_axis(ax, alpha, beta, centre=(0.0, 0.0))
 centre = alpha.mean(axis=1)
 ax.plot(*centre, "o", color="C0", ms=3)
 for j in range(4):

@@ -1,16 +1,3 @@
-# ---
-# jupyter:
-#   jupytext:
-#     formats: py:percent
-#     text_representation:
-#       extension: .py
-#       format_name: percent
-#   kernelspec:
-#     display_name: Python 3
-#     language: python
-#     name: python3
-# ---
-
 # %% [markdown]
 # # Single-axis accelerometer: the derivation
 #
@@ -21,9 +8,10 @@
 # in `mems_accel.derivation.single_axis`; this notebook shows it and records its results.
 
 # %% tags=["parameters"]
-# Defaults for working by hand; under the workflow a cell injected below replaces them.
-from mems_accel.notebook import defaults
+# Defaults for working by hand; under the workflow an injected cell takes this one's place.
+from mems_accel.pipeline.notebook import defaults
 
+workflow = False  # the workflow's injected cell sets True
 params, inputs, outputs = defaults("single_axis_derivation")
 
 # %%
@@ -31,7 +19,7 @@ import sympy as sm
 from IPython.display import Math, display
 
 from mems_accel.derivation import single_axis as sa
-from mems_accel.results import write_json
+from mems_accel.pipeline.results import write_json
 
 d = sa.derive()
 equations = sa.report_equations()

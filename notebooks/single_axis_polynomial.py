@@ -1,16 +1,3 @@
-# ---
-# jupyter:
-#   jupytext:
-#     formats: py:percent
-#     text_representation:
-#       extension: .py
-#       format_name: percent
-#   kernelspec:
-#     display_name: Python 3
-#     language: python
-#     name: python3
-# ---
-
 # %% [markdown]
 # # Single-axis accelerometer under polynomial packaging motion
 #
@@ -21,9 +8,10 @@
 # (convolution) integral of the impulse response with $-\ddot f_2$, evaluated by quadrature.
 
 # %% tags=["parameters"]
-# Defaults for working by hand; under the workflow a cell injected below replaces them.
-from mems_accel.notebook import defaults
+# Defaults for working by hand; under the workflow an injected cell takes this one's place.
+from mems_accel.pipeline.notebook import defaults
 
+workflow = False  # the workflow's injected cell sets True
 params, inputs, outputs = defaults("single_axis_polynomial")
 
 # %%
@@ -31,9 +19,10 @@ import numpy as np
 import sympy as sm
 from scipy.integrate import quad
 
-from mems_accel import forcing, plotting, single_axis, style
+from mems_accel import forcing, single_axis
+from mems_accel.figures import plotting, style
 from mems_accel.derivation.single_axis import t as t_sym
-from mems_accel.results import sci, write_json
+from mems_accel.pipeline.results import sci, write_json
 
 p = params["single_axis"]
 omega0s = [float(np.sqrt(k / p["m"])) for k in p["k"]]  # ω₀ = √(k/m) [rad/s]

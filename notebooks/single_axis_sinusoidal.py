@@ -1,16 +1,3 @@
-# ---
-# jupyter:
-#   jupytext:
-#     formats: py:percent
-#     text_representation:
-#       extension: .py
-#       format_name: percent
-#   kernelspec:
-#     display_name: Python 3
-#     language: python
-#     name: python3
-# ---
-
 # %% [markdown]
 # # Single-axis accelerometer under sinusoidal packaging motion
 #
@@ -22,9 +9,10 @@
 # against $\gamma$, resonance marked.
 
 # %% tags=["parameters"]
-# Defaults for working by hand; under the workflow a cell injected below replaces them.
-from mems_accel.notebook import defaults
+# Defaults for working by hand; under the workflow an injected cell takes this one's place.
+from mems_accel.pipeline.notebook import defaults
 
+workflow = False  # the workflow's injected cell sets True
 params, inputs, outputs = defaults("single_axis_sinusoidal")
 
 # %%
@@ -32,8 +20,9 @@ import csv
 
 import numpy as np
 
-from mems_accel import forcing, plotting, single_axis, style
-from mems_accel.results import sci, write_json
+from mems_accel import forcing, single_axis
+from mems_accel.figures import plotting, style
+from mems_accel.pipeline.results import sci, write_json
 
 p = params["single_axis"]
 omega0s = [float(np.sqrt(k / p["m"])) for k in p["k"]]  # ω₀ = √(k/m) [rad/s]

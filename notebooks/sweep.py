@@ -1,16 +1,3 @@
-# ---
-# jupyter:
-#   jupytext:
-#     formats: py:percent
-#     text_representation:
-#       extension: .py
-#       format_name: percent
-#   kernelspec:
-#     display_name: Python 3
-#     language: python
-#     name: python3
-# ---
-
 # %% [markdown]
 # # The dual-axis linear operating range over a design grid
 #
@@ -22,19 +9,22 @@
 # excursions of the proof mass.
 
 # %% tags=["parameters"]
-# Defaults for working by hand; under the workflow a cell injected below replaces them.
-from mems_accel.notebook import defaults
+# Defaults for working by hand; under the workflow an injected cell takes this one's place.
+from mems_accel.pipeline.notebook import defaults
 
+workflow = False  # the workflow's injected cell sets True
 params, inputs, outputs = defaults("sweep")
 
 # %%
 import numpy as np
 
-from mems_accel import linearity, paths, style
-from mems_accel.results import fixed, read_json, write_json
+from mems_accel import linearity
+from mems_accel.pipeline import paths
+from mems_accel.figures import style
+from mems_accel.pipeline.results import fixed, read_json, write_json
 
 spec = params["sweep"]
-points = [read_json(paths.sweep_point(k, c)) for k, c in paths.sweep_grid(spec)]
+points = [read_json(path) for path in inputs["points"]]  # one file per grid point
 for p in points:
     print(p)
 

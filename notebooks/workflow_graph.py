@@ -1,16 +1,3 @@
-# ---
-# jupyter:
-#   jupytext:
-#     formats: py:percent
-#     text_representation:
-#       extension: .py
-#       format_name: percent
-#   kernelspec:
-#     display_name: Python 3
-#     language: python
-#     name: python3
-# ---
-
 # %% [markdown]
 # # The workflow's dependency graph
 #
@@ -19,15 +6,16 @@
 # its outputs.
 
 # %% tags=["parameters"]
-# Defaults for working by hand; under the workflow a cell injected below replaces them.
-from mems_accel.notebook import defaults
+# Defaults for working by hand; under the workflow an injected cell takes this one's place.
+from mems_accel.pipeline.notebook import defaults
 
+workflow = False  # the workflow's injected cell sets True
 params, inputs, outputs = defaults("workflow_graph")
 
 # %%
 from pathlib import Path
 
-from mems_accel import dag, style
+from mems_accel.figures import dag, style
 
 nodes, edges = dag.parse(Path(inputs["rulegraph"]).read_text())
 print(f"{len(nodes)} rules, {len(edges)} dependencies")

@@ -1,71 +1,90 @@
-# Shared helpers: configuration check, notebook steps and paths from mems_accel.paths.
+# Shared helpers: the configuration check, the build lock, and the files of a step: its
+# sources in the checkout, its code from the import graph, its inputs and outputs in the
+# build folder.
+import fcntl
 import json
 import os
 import sys
+from pathlib import Path
 
 from snakemake.exceptions import WorkflowError
 
-from mems_accel import config as mconfig
-from mems_accel import paths
-from mems_accel.paths import NOTEBOOK_IO, rel
+from mems_accel.pipeline import config as mconfig
+from mems_accel.pipeline import deps, paths
+from mems_accel.pipeline.steps import STEPS, inputs_of, params_of
 
-# Jobs run `python` from the environment Snakemake itself runs in, activated or not.
+CHECKOUT = Path(workflow.basedir)
+SRC = CHECKOUT / "src"
+
+# Jobs run `python` from the environment Snakemake runs in, activated or not, with this
+# checkout's package first on the path.
+os.environ["PATH"] = os.pathsep.join([os.path.dirname(sys.executable), os.environ.get("PATH", "")])
+os.environ["PYTHONPATH"] = os.pathsep.join(filter(None, [str(SRC), os.environ.get("PYTHONPATH")]))
+
+
 envvars:
     "PATH",
+    "PYTHONPATH",
 
 
-os.environ["PATH"] = os.pathsep.join([os.path.dirname(sys.executable), os.environ.get("PATH", "")])
-
-# Validate before any job runs.  The file is config/config.yaml, or the one named with
-# `--config config=PATH` (read here, so a YAML error names its line), or `--configfile PATH`;
-# other `--config` values override single keys, e.g. --config sweep='{size: large}'.
+# Validate before any job runs: config/config.yaml, then each --configfile over it, then the
+# --config values over those.
 try:
-    if workflow.overwrite_configfiles:
-        _source, _raw = ", ".join(map(str, workflow.overwrite_configfiles)), dict(config)
-    else:
-        _overrides = dict(config)
-        _source = str(_overrides.pop("config", rel(paths.CONFIG)))
-        _raw = mconfig.merge(mconfig.read_yaml(_source), mconfig.typed(_overrides))
-    _checked = mconfig.validate(_raw, source=_source)
+    config.clear()
+    config.update(mconfig.load_layers(
+        [CHECKOUT / paths.CONFIG, *workflow.config_settings.configfiles],
+        workflow.config_settings.config,
+        mconfig.load_schema(CHECKOUT / paths.SCHEMA),
+    ))
 except mconfig.ConfigError as err:
     raise WorkflowError(str(err)) from None
-config.clear()
-config.update(_checked)
+
+
+def source(path):
+    """A file of the checkout, relative to the build folder when inside it (so it can move)."""
+    return str(paths.relative_if_inside(CHECKOUT / path))
+
+
+def code(*modules):
+    """The package files that the checkout files `modules` import, directly or not."""
+    return [source(p) for p in deps.closure([CHECKOUT / m for m in modules], SRC)]
+
+
+def _strings(files):
+    return {role: [str(p) for p in f] if isinstance(f, list) else str(f) for role, f in files.items()}
+
+
+def caption_file(figure):
+    """Where the report step writes the caption of `figure`, for report() (absolute, as it wants)."""
+    return str(Path.cwd() / paths.RESULTS / "report" / "captions" / f"{Path(figure).stem}.rst")
+
+
+NOTEBOOK_RUNNER = paths.PACKAGE / "pipeline" / "notebook.py"
 
 
 def nb_input(name):
-    """Notebook source, its package modules and the files it reads.
-
-    An input without a suffix is a folder of files that the configuration decides; for the
-    sweep, the one file per grid point.
-    """
-    io = NOTEBOOK_IO[name]
-    code = [rel(paths.PACKAGE / m) for m in (*paths.COMMON_CODE, *io.code)]
-    files = {k: rel(v) for k, v in io.input.items() if v.suffix}
-    if name == "sweep":
-        files["points"] = [rel(paths.sweep_point(k, c)) for k, c in paths.sweep_grid(config["sweep"])]
-    return {"notebook": rel(io.source), "code": code, **files}
+    """Notebook source, the code it runs and the files it reads."""
+    step = STEPS[name]
+    return {"notebook": source(step.notebook), "code": code(step.notebook, NOTEBOOK_RUNNER),
+            **_strings(inputs_of(step, config))}
 
 
 def nb_output(name):
     """The files a notebook writes, plus the executed notebook and its HTML."""
-    io = NOTEBOOK_IO[name]
-    files = {k: rel(v) for k, v in io.output.items()}
-    return {**files, "ipynb": rel(io.executed), "html": rel(io.html)}
+    step = STEPS[name]
+    return {**_strings(step.output), "ipynb": str(step.executed), "html": str(step.html)}
 
 
 def nb_spec(name):
-    """What the notebook receives: its config sections and absolute input/output paths."""
-    io = NOTEBOOK_IO[name]
-    spec = {
-        "params": {section: config[section] for section in io.config},
-        "inputs": {k: str(v) for k, v in io.input.items()},
-        "outputs": {k: str(v) for k, v in io.output.items()},
-    }
+    """What the notebook receives: its config sections and its (relative) input and output paths."""
+    step = STEPS[name]
+    spec = {"params": params_of(step, config), "inputs": _strings(inputs_of(step, config)),
+            "outputs": _strings(step.output)}
     return json.dumps(spec, sort_keys=True)
 
 
-NOTEBOOK_SHELL = "python -m mems_accel.notebook {params.name} --spec {params.spec:q} 2> >(tee {log} >&2)"
+NOTEBOOK_SHELL = ("python -m mems_accel.pipeline.notebook {input.notebook} --spec {params.spec:q}"
+                  " --ipynb {output.ipynb} --html {output.html} 2> >(tee {log} >&2)")
 
 
 _BUILD_LOCK = []  # holds the open lock file for the life of the build
@@ -74,13 +93,11 @@ _BUILD_LOCK = []  # holds the open lock file for the life of the build
 onstart:
     # One build at a time in this folder. flock is released by the kernel when the process
     # ends, however it ends, so a killed build never blocks the next one.
-    import fcntl
-
-    lock_path = paths.ROOT / ".snakemake" / "build.lock"
+    lock_path = Path(".snakemake") / "build.lock"
     lock_path.parent.mkdir(exist_ok=True)
     handle = open(lock_path, "w")
     try:
         fcntl.flock(handle, fcntl.LOCK_EX | fcntl.LOCK_NB)
     except BlockingIOError:
-        raise WorkflowError(f"another build is running in {paths.ROOT} (it holds {lock_path})") from None
+        raise WorkflowError(f"another build is running in {Path.cwd()} (it holds {lock_path})") from None
     _BUILD_LOCK.append(handle)

@@ -1,10 +1,9 @@
-# One rule per notebook, named after it: single axis (derivation, sinusoidal, polynomial),
-# linearity, dual axis (derivation, simulation, animation), the realistic device, the errata,
-# the workflow graph, the sweep's gathering step and the model drawings.
-# mems_accel.paths.NOTEBOOK_IO says what each reads and writes and which config it uses,
-# so a notebook opened by hand gets the same paths and parameters.
+# One rule per notebook step, named after it (mems_accel.pipeline.steps.STEPS says what each
+# reads and writes and which config sections it uses, so a notebook opened by hand gets the
+# same paths and parameters). Figures are marked for Snakemake's own report.
 
-for _name in NOTEBOOK_IO:
+
+for _name, _step in STEPS.items():
 
     rule:
         name:
@@ -12,9 +11,9 @@ for _name in NOTEBOOK_IO:
         input:
             **nb_input(_name),
         output:
-            **nb_output(_name),
+            **{role: report(path, caption=caption_file(path), category=_name) if role in _step.figures() else path
+               for role, path in nb_output(_name).items()},
         params:
-            name=_name,
             spec=nb_spec(_name),
         log:
             f"logs/notebooks/{_name}.log",

@@ -1,37 +1,42 @@
-# The report: resolve equations, numbers and figures into paper/report.md, then PDF and HTML.
+# The report: resolve equations, numbers and figures of paper/report.md, then PDF and HTML.
+# It also writes each figure's caption for Snakemake's own report (snakemake --report).
 
 
 rule report:
     input:
-        source="paper/report.md",
-        template="paper/template.typ",
-        css="paper/report.css",
-        code=rel(paths.PACKAGE / "report.py"),
-        results=[v for name, io in NOTEBOOK_IO.items() for v in nb_output(name).values()
-                 if v.endswith((".json", ".png", ".csv"))],
+        source=source(paths.REPORT_SOURCE),
+        template=source(paths.REPORT_TEMPLATE),
+        css=source(paths.REPORT_CSS),
+        code=code(paths.PACKAGE / "pipeline" / "report.py"),
+        results=[v for name in STEPS for v in nb_output(name).values()
+                 if v.endswith((".json", ".png", ".csv", ".gif"))],
     output:
-        pdf="paper/report.pdf",
-        html="paper/report.html",
+        pdf=str(paths.REPORT_PDF),
+        html=str(paths.REPORT_HTML),
+        captions=[str(paths.RESULTS / "report" / "captions" / f"{Path(f).stem}.rst")
+                  for step in STEPS.values() for f in step.figures().values()],
     log:
         "logs/report.log",
     benchmark:
         "benchmarks/report.tsv"
     shell:
-        "python -m mems_accel.report {input.source} --pdf {output.pdf} --html {output.html} 2> >(tee {log} >&2)"
+        "python -m mems_accel.pipeline.report {input.source} --template {input.template}"
+        " --css {input.css} --results {input.results} --pdf {output.pdf} --html {output.html}"
+        " --captions {output.captions} 2> >(tee {log} >&2)"
 
 
 rule rulegraph:
     # The workflow's own dependency graph, as Graphviz text (drawn by a notebook, no Graphviz).
     input:
-        "Snakefile",
-        "rules/common.smk",
-        "rules/notebooks.smk",
-        "rules/report.smk",
-        rel(paths.PACKAGE / "paths.py"),
-        rel(paths.PACKAGE / "dag.py"),
+        snakefile=source("Snakefile"),
+        rules=[source(f"rules/{name}") for name in sorted(os.listdir(CHECKOUT / "rules"))
+               if name.endswith(".smk")],
+        code=code("Snakefile", *[f"rules/{n}" for n in sorted(os.listdir(CHECKOUT / "rules"))
+                                 if n.endswith(".smk")], paths.PACKAGE / "figures" / "dag.py"),
     output:
-        rel(paths.RESULTS / "workflow" / "rulegraph.dot"),
+        str(paths.RESULTS / "workflow" / "rulegraph.dot"),
     log:
         "logs/rulegraph.log",
     shell:
-        "python -m snakemake --rulegraph --nolock --quiet all 2> >(tee {log} >&2) | python -m mems_accel.dag > {output}"
+        "python -m snakemake -s {input.snakefile} --rulegraph --nolock --quiet all 2> >(tee {log} >&2)"
+        " | python -m mems_accel.figures.dag > {output}"

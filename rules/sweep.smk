@@ -5,10 +5,10 @@
 
 rule sweep_point:
     input:
-        numeric=rel(paths.RESULTS / "dual_axis_derivation" / "numeric.json"),
-        code=[rel(paths.PACKAGE / m) for m in ("sweep.py", "dual_axis.py", "linearity.py", "codegen.py")],
+        numeric=str(paths.RESULTS / "dual_axis_derivation" / "numeric.json"),
+        code=code(paths.PACKAGE / "pipeline" / "sweep_point.py"),
     output:
-        rel(paths.sweep_point("{k}", "{c}")),
+        str(paths.sweep_point("{k}", "{c}")),
     params:
         spec=json.dumps(config["sweep"], sort_keys=True),
     log:
@@ -18,4 +18,5 @@ rule sweep_point:
     resources:
         runtime=10,
     shell:
-        "python -m mems_accel.sweep point --k {wildcards.k} --c {wildcards.c} --spec {params.spec:q} --out {output} 2> >(tee {log} >&2)"
+        "python -m mems_accel.pipeline.sweep_point --k {wildcards.k} --c {wildcards.c}"
+        " --spec {params.spec:q} --numeric {input.numeric} --out {output} 2> >(tee {log} >&2)"

@@ -1,23 +1,274 @@
-"""Shared fixtures: the project root and a runner for workflow commands."""
+"""Shared test helpers and fixtures: the checkout, workflow runs, and the two shared builds.
+
+* ``tiny_build``: the tiny configuration (``.test/config.yaml``) built with this checkout's
+  Snakefile into a folder of its own (``--directory``), as a user builds their own config.
+* ``full_build``: a clean copy of the project built offline with the real configuration;
+  its figures and PDF must match the committed checksum manifest byte for byte.
+
+Both are built once per test session, and only by the tests that ask for them (marked slow).
+"""
 
 import os
+import re
+import shutil
+import signal
+import struct
 import subprocess
 import sys
+import time
+import zlib
+from dataclasses import dataclass
 from pathlib import Path
 
 import pytest
 
+from mems_accel.pipeline import manifest, paths
+
 ROOT = Path(__file__).resolve().parents[1]
 SNAKEMAKE = [sys.executable, "-m", "snakemake"]
+TINY = ROOT / paths.TEST_CONFIG
+LOOPBACK_PROXY = "http://127.0.0.1:9"  # the discard port: nothing listens, nothing leaves
 
 
-def run(cmd, cwd=ROOT, check=False, timeout=600, env=None):
-    """Run `cmd` and return the CompletedProcess with text output."""
-    full_env = {**os.environ, **(env or {})}
+def run(cmd, cwd=ROOT, env=None, timeout=600):
+    """Run `cmd` in `env` (default: this process's environment); return it with text output."""
     return subprocess.run(cmd, cwd=cwd, capture_output=True, text=True, timeout=timeout,
-                          check=check, env=full_env)
+                          env=os.environ if env is None else env)
 
 
-@pytest.fixture
-def root():
-    return ROOT
+def workflow(folder, *args, snakefile=ROOT / "Snakefile", config=TINY, env=None, timeout=600):
+    """Snakemake with `snakefile` on the build folder `folder` and the configuration `config`."""
+    cmd = [*SNAKEMAKE, *args, "-s", str(snakefile), "--directory", str(folder), "--cores", "2"]
+    if config is not None:  # last: --configfile takes every word after it
+        cmd += ["--configfile", *map(str, config if isinstance(config, list) else [config])]
+    return run(cmd, cwd=folder, env=env or manifest.env_for(folder), timeout=timeout)
+
+
+def scheduled(proc):
+    """The rules a (dry) run schedules, from its job table; empty when there is nothing to do."""
+    if "Job stats:" not in proc.stdout:
+        return set()
+    table = proc.stdout.split("Job stats:")[1].split("total")[0]
+    return {line.split()[0] for line in table.splitlines()
+            if line.strip() and not line.startswith(("job", "-"))}
+
+
+class ForkedSnakemake:
+    """Snakemake runs that share one import of Snakemake: each is a fork of this process.
+
+    A run costs its parse and its DAG, not Python's start and Snakemake's import; for many
+    dry runs in a row that halves the time.  The child's output goes to a file.
+    """
+
+    def __init__(self, folder):
+        import snakemake.cli  # noqa: F401  (imported once, before the forks)
+
+        self.folder = Path(folder)
+
+    def __call__(self, *args):
+        out = self.folder.parent / "forked-snakemake.out"
+        pid = os.fork()
+        if pid == 0:  # the child: run Snakemake and leave without any cleanup of the parent's
+            code = 1
+            try:
+                fd = os.open(out, os.O_WRONLY | os.O_CREAT | os.O_TRUNC)
+                os.dup2(fd, 1)
+                os.dup2(fd, 2)
+                # pytest's capture replaced sys.stdout and sys.stderr: write to the file instead.
+                sys.stdout = open(1, "w", closefd=False)
+                sys.stderr = open(2, "w", closefd=False)
+                os.chdir(self.folder)
+                import snakemake.cli
+
+                snakemake.cli.main(list(args))
+            except SystemExit as exit_:
+                code = exit_.code if isinstance(exit_.code, int) else 1
+            finally:
+                sys.stdout.flush()
+                sys.stderr.flush()
+                os._exit(code)
+        _, status = os.waitpid(pid, 0)
+        return os.waitstatus_to_exitcode(status), out.read_text()
+
+
+def offline(cmd, env):
+    """`cmd` and `env` so that no network is reachable: a loopback proxy, and, where the
+    system allows it, an empty network namespace (``unshare -rn``)."""
+    proxies = {k: LOOPBACK_PROXY for k in ("http_proxy", "https_proxy", "all_proxy",
+                                            "HTTP_PROXY", "HTTPS_PROXY", "ALL_PROXY")}
+    env = {**env, **proxies, "no_proxy": "", "NO_PROXY": ""}
+    unshare = shutil.which("unshare")
+    if unshare and subprocess.run([unshare, "-rn", "true"], capture_output=True).returncode == 0:
+        return [unshare, "-rn", *cmd], env, "empty network namespace and loopback proxy"
+    return cmd, env, "loopback proxy only (no unprivileged network namespace here)"
+
+
+def check_against(tree):
+    """``manifest check --against tree`` with this checkout's code and manifest."""
+    cli = [sys.executable, "-m", "mems_accel.pipeline.manifest", "check", "--against", str(tree)]
+    return run(cli, ROOT, manifest.env_for(ROOT))
+
+
+@dataclass
+class Build:
+    root: Path
+    proc: subprocess.CompletedProcess
+    isolation: str
+    seconds: float
+    checkout_before: dict = None  # checkout_state() before and after the build
+    checkout_after: dict = None
+
+    @property
+    def output(self):
+        return self.proc.stdout + self.proc.stderr
+
+
+_BUILDS = {}
+
+
+_NOT_STATE = {".git", ".venv", "__pycache__", ".pytest_cache"}
+
+
+def checkout_state(root=ROOT):
+    """{path: (size, mtime)} of every file of the checkout but git's, the venv's and caches."""
+    state = {}
+    for path in Path(root).rglob("*"):
+        rel = path.relative_to(root)
+        if not _NOT_STATE & set(rel.parts) and path.is_file():
+            stat = path.stat()
+            state[rel.as_posix()] = (stat.st_size, stat.st_mtime_ns)
+    return state
+
+
+def _once(key, make):
+    if key not in _BUILDS:
+        _BUILDS[key] = make()
+    build = _BUILDS[key]
+    assert build.proc.returncode == 0, f"the build in {build.root} failed:\n{build.output[-4000:]}"
+    return build
+
+
+@pytest.fixture(scope="session")
+def tiny_build(tmp_path_factory):
+    """The tiny configuration built into a folder of its own with this checkout's Snakefile."""
+    def make():
+        folder = tmp_path_factory.mktemp("tiny")
+        before = checkout_state()
+        start = time.monotonic()
+        proc = workflow(folder)
+        return Build(folder, proc, "none", time.monotonic() - start, before, checkout_state())
+
+    return _once("tiny", make)
+
+
+@dataclass
+class Kill:
+    """What a build killed halfway left behind."""
+
+    alive: list  # processes still running in the build folder after the kill
+    incomplete: list  # Snakemake's markers of the jobs that were running
+    report_existed: bool
+    log: str
+
+
+def processes_in(root):
+    """Processes (notebook kernels included) whose working directory is `root`."""
+    found = []
+    for d in Path("/proc").glob("[0-9]*"):
+        try:
+            if Path(os.readlink(d / "cwd")) == Path(root):
+                found.append(int(d.name))
+        except OSError:
+            continue
+    return found
+
+
+def kill_midway(cmd, root, env):
+    """Start the build `cmd` in `root`, kill it with SIGKILL once a job writes results."""
+    log_path = Path(root).parent / "killed.log"
+    with log_path.open("w") as log:
+        build = subprocess.Popen(cmd, cwd=root, env=env, stdout=log, stderr=subprocess.STDOUT,
+                                 start_new_session=True)
+        try:
+            deadline = time.monotonic() + 300
+            while not list((Path(root) / "results").rglob("*.json")) and build.poll() is None:
+                assert time.monotonic() < deadline, "no job started within 300 s"
+                time.sleep(0.1)
+        finally:
+            try:
+                os.killpg(build.pid, signal.SIGKILL)
+            except ProcessLookupError:
+                pass
+            build.wait()
+    # The notebook kernels run in sessions of their own; they notice the dead runner and exit.
+    deadline = time.monotonic() + 30
+    while (alive := [p for p in processes_in(root) if p != os.getpid()]) and time.monotonic() < deadline:
+        time.sleep(0.2)
+    for pid in alive:
+        try:
+            os.kill(pid, signal.SIGKILL)
+        except ProcessLookupError:
+            pass
+    return Kill(alive, list((Path(root) / ".snakemake" / "incomplete").glob("*")),
+                (Path(root) / paths.REPORT_PDF).exists(), log_path.read_text())
+
+
+@pytest.fixture(scope="session")
+def full_build(tmp_path_factory):
+    """A clean copy of the project built offline with the real configuration, in place.
+
+    The first build is killed halfway (SIGKILL to its whole process group); the README's build
+    command then finishes it, so the bytes compared with the manifest are those of a resumed
+    build.  ``build.kill`` tells what the kill left behind.
+    """
+    def make():
+        root = manifest.project_copy(tmp_path_factory.mktemp("rebuilt") / "project")
+        cmd, env, isolation = offline([*SNAKEMAKE, "--cores", "all"], manifest.env_for(root))
+        start = time.monotonic()
+        killed = kill_midway(cmd, root, env)
+        proc = run(cmd, root, env, timeout=900)
+        build = Build(root, proc, isolation, time.monotonic() - start)
+        build.kill = killed
+        return build
+
+    return _once("full", make)
+
+
+def png_chunks(path):
+    """Chunk types of a PNG file, in order."""
+    data = Path(path).read_bytes()
+    assert data[:8] == b"\x89PNG\r\n\x1a\n", f"{path} is not a PNG"
+    chunks, pos = [], 8
+    while pos < len(data):
+        length, kind = struct.unpack(">I4s", data[pos:pos + 8])
+        body = data[pos + 8:pos + 8 + length]
+        (crc,) = struct.unpack(">I", data[pos + 8 + length:pos + 12 + length])
+        assert zlib.crc32(kind + body) == crc, f"{path}: bad CRC in chunk {kind!r}"
+        chunks.append(kind.decode("ascii"))
+        pos += 12 + length
+    return chunks
+
+
+PDF_DATES = re.compile(rb"/(CreationDate|ModDate)\b|xmp:(CreateDate|ModifyDate|MetadataDate)|D:\d{8}")
+
+
+def assert_no_run_specific_data(root, forbidden=()):
+    """No text chunks or dates in the PNGs, no dates in the PDF, no absolute paths anywhere."""
+    for name in manifest.expected_files():
+        path = Path(root) / name
+        data = path.read_bytes()
+        for text in forbidden:
+            assert str(text).encode() not in data, f"{name} contains the path {text}"
+        if path.suffix == ".png":
+            chunks = png_chunks(path)
+            assert not {"tEXt", "zTXt", "iTXt", "tIME"} & set(chunks), f"{name} has metadata: {chunks}"
+        elif path.suffix == ".pdf":
+            assert not (m := PDF_DATES.search(data)), f"{name} has a date: {m[0] if m else ''}"
+
+
+TEMPORARY = ".*.tmp*"  # what an atomic write leaves if killed mid-write
+
+
+def leftovers(root):
+    return sorted(str(p.relative_to(root)) for d in ("figures", "paper", "results")
+                  for p in (Path(root) / d).rglob(TEMPORARY))

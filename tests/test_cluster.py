@@ -4,23 +4,21 @@ import shutil
 
 import pytest
 
-from conftest import ROOT, SNAKEMAKE, run
-from mems_accel import manifest
+from conftest import ROOT, workflow
 
 
 @pytest.mark.slow
-def test_sweep_points_run_through_the_cluster_executor(tmp_path):
-    numeric = ROOT / "results" / "dual_axis_derivation" / "numeric.json"
-    if not numeric.exists():
-        pytest.fail("build the workflow first with the README's setup command")
-    copy = manifest.project_copy(tmp_path / "project")
-    (copy / numeric.relative_to(ROOT)).parent.mkdir(parents=True)
-    shutil.copy2(numeric, copy / numeric.relative_to(ROOT))  # the sweep's only input
-    env = manifest.env_for(copy)
-    targets = ["results/sweep/points/k10_c1.json", "results/sweep/points/k40_c3.json"]
-    proc = run([*SNAKEMAKE, "--profile", "profiles/cluster-local", *targets], cwd=copy, env=env, timeout=300)
+def test_sweep_points_run_through_the_cluster_executor(tiny_build, tmp_path):
+    build = tmp_path / "build"
+    numeric = "results/dual_axis_derivation/numeric.json"
+    (build / numeric).parent.mkdir(parents=True)
+    shutil.copy2(tiny_build.root / numeric, build / numeric)  # the sweep's only input
+    targets = sorted(p.relative_to(tiny_build.root).as_posix()
+                     for p in (tiny_build.root / "results/sweep/points").glob("*.json"))
+    profile = ROOT / "profiles" / "cluster-local"
+    proc = workflow(build, "--profile", str(profile), *targets, timeout=300)
     assert proc.returncode == 0, proc.stdout[-3000:] + proc.stderr[-3000:]
-    submissions = (copy / "logs" / "cluster" / "submissions.log").read_text().splitlines()
+    submissions = (build / "logs" / "cluster" / "submissions.log").read_text().splitlines()
     assert len(submissions) == len(targets)
-    for target in targets:
-        assert (copy / target).read_bytes() == (ROOT / target).read_bytes()  # same as the local run
+    for target in targets:  # the same bytes as the local run
+        assert (build / target).read_bytes() == (tiny_build.root / target).read_bytes()

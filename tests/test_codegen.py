@@ -1,15 +1,17 @@
 """The cache of generated dual-axis code: loaded functions equal freshly generated ones."""
 
 import numpy as np
+import pytest
 
-from mems_accel import codegen, dual_axis
+from mems_accel import dual_axis
 from mems_accel.derivation import dual_axis as da
+from mems_accel.pipeline import codegen
 
 
 def test_saved_code_reproduces_the_generated_functions(tmp_path):
     path = tmp_path / "numeric.json"
-    da.save_numeric(path)
-    loaded = codegen.load(path, codegen.source_key(dual_axis._DERIVATION))
+    codegen.save_dual_axis(path)
+    loaded = codegen.load(path, codegen.source_key(codegen.DUAL_AXIS_DERIVATION))
     fresh = da.generate_numeric()
     rng = np.random.default_rng(7)
     p = [9.0, 10.0, 11.0, 12.0, 1.3, 1.1, 0.3, 0.2]
@@ -24,5 +26,25 @@ def test_saved_code_reproduces_the_generated_functions(tmp_path):
 def test_stale_or_missing_cache_is_ignored(tmp_path):
     path = tmp_path / "numeric.json"
     assert codegen.load(path, "any") is None
-    da.save_numeric(path)
+    codegen.save_dual_axis(path)
     assert codegen.load(path, "a different derivation") is None
+
+
+def test_a_workflow_job_refuses_a_missing_or_stale_cache(tmp_path):
+    path = tmp_path / "numeric.json"
+    with pytest.raises(codegen.StaleCache, match="does not exist"):
+        codegen.load_dual_axis(path, required=True)
+    path.write_text('{"key": "another derivation", "functions": {}}')
+    with pytest.raises(codegen.StaleCache, match="is stale"):
+        codegen.load_dual_axis(path, required=True)
+
+
+def test_a_loaded_cache_is_what_the_model_runs(tmp_path):
+    path = tmp_path / "numeric.json"
+    codegen.save_dual_axis(path)
+    try:
+        model = codegen.load_dual_axis(path, required=True)
+        assert dual_axis.numeric() is model
+        assert model.forcing.__code__.co_filename == "<generated forcing>"
+    finally:
+        dual_axis.use_generated(da.generate_numeric())

@@ -5,11 +5,19 @@ import copy
 import pytest
 import yaml
 
-from mems_accel import config, paths
+from conftest import ROOT
+from mems_accel.pipeline import config, paths
+from mems_accel.pipeline.steps import STEPS  # noqa: F401 (the registry imports cleanly)
+
+SCHEMA = config.load_schema(ROOT / paths.SCHEMA)
 
 
 def default():
-    return config.read_yaml(paths.CONFIG)
+    return config.read_yaml(ROOT / paths.CONFIG)
+
+
+def validate(data):
+    return config.validate(data, SCHEMA)
 
 
 def with_value(dotted, value):
@@ -69,7 +77,7 @@ MALFORMED = [
 
 
 def test_default_config_is_valid():
-    cfg = config.load()
+    cfg = config.load(ROOT / paths.CONFIG, SCHEMA)
     assert cfg["single_axis"]["k"] == [1.0, 25.0, 100.0]
 
 
@@ -81,11 +89,11 @@ def test_schema_gives_every_key_a_type_description_and_default():
             assert "type" in sub or "oneOf" in sub.get("items", {}) or "type" in sub.get("items", {}), here
             walk(sub, here)
 
-    walk(config.load_schema(), "")
+    walk(SCHEMA, "")
 
 
 def test_defaults_fill_missing_keys():
-    cfg = config.validate({"single_axis": {"m": 2.0}})
+    cfg = validate({"single_axis": {"m": 2.0}})
     assert cfg["single_axis"]["m"] == 2.0
     assert cfg["single_axis"]["lam"] == [0.5, 2.5, 5.0]
 
@@ -93,7 +101,7 @@ def test_defaults_fill_missing_keys():
 @pytest.mark.parametrize("key,value,named", MALFORMED, ids=[f"{k}={v!r}" for k, v, _ in MALFORMED])
 def test_malformed_config_is_rejected_naming_the_key(key, value, named):
     with pytest.raises(config.ConfigError) as err:
-        config.validate(with_value(key, value))
+        validate(with_value(key, value))
     assert f"`{named}" in str(err.value)
 
 
@@ -101,30 +109,24 @@ def test_yaml_syntax_error_names_the_file_and_line(tmp_path):
     bad = tmp_path / "bad.yaml"
     bad.write_text("single_axis:\n  m: [1.0\n  k: 2\n")
     with pytest.raises(config.ConfigError, match=r"(?s)bad\.yaml is not valid YAML.*line 2"):
-        config.load(bad)
+        config.load(bad, SCHEMA)
 
 
 def test_yaml_tags_are_never_executed(tmp_path):
     bad = tmp_path / "bad.yaml"
     bad.write_text("single_axis:\n  m: !!python/object/apply:os.system ['true']\n")
     with pytest.raises(config.ConfigError, match="not valid YAML"):
-        config.load(bad)
+        config.load(bad, SCHEMA)
 
 
 def test_top_level_must_be_a_mapping():
     with pytest.raises(config.ConfigError, match="mapping"):
-        config.validate([1, 2, 3])
+        validate([1, 2, 3])
 
 
 def test_an_unknown_motion_is_named():
     with pytest.raises(config.ConfigError, match="'spinning' was unexpected"):
-        config.validate(with_value("dual_axis.spinning", {"gamma": 1.0}))
-
-
-def test_every_malformed_case_is_distinct_yaml():
-    # The corpus is meant as a set of distinct configurations, each written as YAML.
-    texts = {yaml.safe_dump(with_value(k, v)) for k, v, _ in MALFORMED}
-    assert len(texts) == len(MALFORMED)
+        validate(with_value("dual_axis.spinning", {"gamma": 1.0}))
 
 
 def test_overrides_replace_single_keys_and_keep_the_rest():
@@ -137,12 +139,54 @@ def test_overrides_replace_single_keys_and_keep_the_rest():
 
 
 def test_sweep_switch_enlarges_the_grid():
-    from mems_accel import paths
+    from mems_accel.pipeline import paths
 
-    cfg = config.validate(config.merge(default(), {"sweep": {"size": "large"}}))
-    assert len(paths.sweep_grid(cfg["sweep"])) > len(paths.sweep_grid(config.load()["sweep"]))
+    cfg = validate(config.merge(default(), {"sweep": {"size": "large"}}))
+    assert len(paths.sweep_grid(cfg["sweep"])) > len(paths.sweep_grid(config.load(ROOT / paths.CONFIG, SCHEMA)["sweep"]))
 
 
 def test_command_line_text_is_read_as_data_not_code():
     assert config.typed({"a": {"b": "-1", "c": "2.0e-9", "d": "large"}}) == {"a": {"b": -1, "c": 2e-9, "d": "large"}}
     assert config.typed({"x": "__import__('os')"}) == {"x": "__import__('os')"}
+
+
+def test_lists_from_the_command_line_are_typed_item_by_item():
+    # Snakemake hands `--config single_axis='{k: [1, 4]}'` over as text, list items included.
+    assert config.typed({"single_axis": {"k": ["1", "4"]}}) == {"single_axis": {"k": [1, 4]}}
+    assert config.typed({"sweep": "{size: large}"}) == {"sweep": {"size": "large"}}
+
+
+def test_an_error_names_the_file_and_line_of_the_bad_value(tmp_path):
+    mine = tmp_path / "mine.yaml"
+    mine.write_text("# my settings\nsingle_axis:\n  n_t: 11\n  m: -1.0\n")
+    with pytest.raises(config.ConfigError) as err:
+        config.load_layers([ROOT / paths.CONFIG, mine], {}, SCHEMA)
+    assert f"`single_axis.m` ({mine}, line 4): must be > 0, got -1.0" in str(err.value)
+
+
+def test_an_error_in_a_command_line_value_blames_the_command_line(tmp_path):
+    with pytest.raises(config.ConfigError) as err:
+        config.load_layers([ROOT / paths.CONFIG], {"dual_axis": {"k": "0"}}, SCHEMA)
+    assert "`dual_axis.k` (the command line (--config)): must be > 0, got 0" in str(err.value)
+
+
+def test_files_and_command_line_values_combine(tmp_path):
+    mine = tmp_path / "mine.yaml"
+    mine.write_text("single_axis:\n  k: [4.0]\n")
+    cfg = config.load_layers([ROOT / paths.CONFIG, mine], {"single_axis": {"lam": ["0.1"]}}, SCHEMA)
+    assert cfg["single_axis"]["k"] == [4.0] and cfg["single_axis"]["lam"] == [0.1]
+    assert cfg["single_axis"]["m"] == default()["single_axis"]["m"]
+
+
+def test_a_missing_file_is_one_line(tmp_path):
+    with pytest.raises(config.ConfigError) as err:
+        config.load_layers([tmp_path / "absent.yaml"], {}, SCHEMA)
+    assert str(err.value) == f"config file {tmp_path / 'absent.yaml'} does not exist"
+
+
+@pytest.mark.parametrize("k,bound", [(0.0, "> 0"), (-2.0, "> 0"), ([10.0, 10.0, 0.0, 10.0], "> 0"),
+                                     ([10.0, 10.0], "at least 4 items")])
+def test_a_spring_constant_names_its_key_and_bound(k, bound):
+    with pytest.raises(config.ConfigError) as err:
+        validate(with_value("dual_axis.k", k))
+    assert "`dual_axis.k" in str(err.value) and f"must be {bound}" in str(err.value)

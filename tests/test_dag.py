@@ -1,6 +1,6 @@
 """The rule graph: parsed from Snakemake's text, laid out in columns, printed in a fixed order."""
 
-from mems_accel import dag
+from mems_accel.figures import dag
 
 DOT = """digraph snakemake_dag {
     graph[bgcolor=white, margin=0];

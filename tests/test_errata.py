@@ -2,7 +2,8 @@
 
 import pytest
 
-from mems_accel import errata, report
+from mems_accel.checks import errata
+from mems_accel.pipeline import report
 
 
 @pytest.mark.parametrize("raw,cell", [

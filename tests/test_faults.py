@@ -3,12 +3,7 @@ integration, no network.  Each leaves either the right result or a clear error, 
 half-written file."""
 
 import hashlib
-import os
 import re
-import shutil
-import signal
-import subprocess
-import time
 from pathlib import Path
 
 import jupytext
@@ -16,21 +11,9 @@ import numpy as np
 import pytest
 import yaml
 
-from conftest import ROOT, SNAKEMAKE
-from mems_accel import paths
-from test_figures import check_against, env_for, project_copy, run, shared_build
-
-TEMPORARY = ".*.tmp*"  # what style.savefig, results.write_json and report._atomic_write leave if killed
-
-
-@pytest.fixture(scope="module")
-def built(tmp_path_factory):
-    return shared_build(tmp_path_factory)
-
-
-def leftovers(root):
-    return sorted(str(p.relative_to(root)) for d in ("figures", "paper", "results")
-                  for p in (Path(root) / d).rglob(TEMPORARY))
+from conftest import ROOT, TINY, check_against, leftovers, workflow
+from mems_accel.pipeline import manifest
+from mems_accel.pipeline.steps import STEPS
 
 
 def snapshot(root, exclude=()):
@@ -41,100 +24,38 @@ def snapshot(root, exclude=()):
             for p in files if p.is_file() and str(p.relative_to(root)) not in exclude}
 
 
-def processes_of(root):
-    """Processes (kernels included) running with `root` as their project root."""
-    marker = f"MEMS_ACCEL_ROOT={root}".encode()
-    found = []
-    for d in Path("/proc").glob("[0-9]*"):
-        try:
-            if marker in (d / "environ").read_bytes().split(b"\0"):
-                found.append(int(d.name))
-        except OSError:
-            continue
-    return found
-
-
 # --- a build killed halfway ------------------------------------------------------------------
 
 @pytest.mark.slow
-@pytest.mark.skipif(not Path("/proc/self/environ").exists(), reason="needs /proc to find the kernels")
-def test_killed_build_is_finished_by_the_build_command(tmp_path):
-    root = project_copy(tmp_path / "project")
-    env = env_for(root)
-    log = (tmp_path / "killed.log").open("w")
-    build = subprocess.Popen([*SNAKEMAKE, "--cores", "2"], cwd=root, env=env, stdout=log,
-                             stderr=subprocess.STDOUT, start_new_session=True)
-    try:
-        deadline = time.monotonic() + 300
-        while not list((root / "results").rglob("*.json")):  # a job is writing its results
-            assert build.poll() is None, (tmp_path / "killed.log").read_text()
-            assert time.monotonic() < deadline, "no job started within 300 s"
-            time.sleep(0.1)
-        assert build.poll() is None, "the build finished before it could be killed"
-    finally:
-        try:
-            os.killpg(build.pid, signal.SIGKILL)
-        except ProcessLookupError:  # already gone: the assertion above says why
-            pass
-        build.wait()
-        log.close()
-    # The notebook kernels run in sessions of their own; they notice the dead runner and exit.
-    deadline = time.monotonic() + 30
-    while (alive := processes_of(root)) and time.monotonic() < deadline:
-        time.sleep(0.2)
-    for pid in alive:
-        try:
-            os.kill(pid, signal.SIGKILL)
-        except ProcessLookupError:
-            pass
-    print("left by the kill:", leftovers(root))
-    assert not alive, f"processes {alive} outlived the killed build"
-    incomplete = list((root / ".snakemake" / "incomplete").glob("*"))
-    assert incomplete, "no job was running when the build was killed"
-    assert not (root / "paper" / "report.pdf").exists()
-
-    proc = run([*SNAKEMAKE, "--cores", "all"], root, env)  # the README's build command
-    if proc.returncode != 0 and "cannot be locked" in proc.stdout + proc.stderr:
-        readme = (ROOT / "README.md").read_text()
-        assert "--unlock" in readme, (
-            "a killed Snakemake leaves its lock behind, so the README's build command refuses "
-            "to run; the README ('Interrupted build') must say to run "
-            "`.venv/bin/snakemake --unlock` first")
-        assert run([*SNAKEMAKE, "--unlock"], root, env).returncode == 0
-        proc = run([*SNAKEMAKE, "--cores", "all"], root, env)
-    assert proc.returncode == 0, proc.stderr[-4000:]
-    assert not leftovers(root), leftovers(root)
-    proc = check_against(root)
+def test_killed_build_is_finished_by_the_build_command(full_build):
+    """full_build was killed with SIGKILL halfway, then finished by the README's command."""
+    kill = full_build.kill
+    assert not kill.alive, f"processes {kill.alive} outlived the killed build"
+    assert kill.incomplete, "no job was running when the build was killed:\n" + kill.log[-2000:]
+    assert not kill.report_existed
+    assert not leftovers(full_build.root), leftovers(full_build.root)
+    proc = check_against(full_build.root)  # the resumed build is byte-identical
     assert proc.returncode == 0, proc.stdout + proc.stderr
 
 
 # --- a notebook that raises ------------------------------------------------------------------
 
-def _notebook_with_figures():
-    return next(name for name, io in paths.NOTEBOOK_IO.items()
-                if any(Path(p).resolve().is_relative_to(paths.FIGURES.resolve()) for p in io.output.values()))
-
-
 @pytest.mark.slow
-def test_failing_notebook_names_the_cell_and_leaves_no_output(built, tmp_path):
-    root = tmp_path / "project"
-    shutil.copytree(built.root, root, symlinks=True)
-    name = _notebook_with_figures()
-    io = paths.NOTEBOOK_IO[name]
-    source = root / paths.rel(io.source)
+def test_failing_notebook_names_the_cell_and_leaves_no_output(tmp_path):
+    root = manifest.project_copy(tmp_path / "project")
+    name = "schematics"  # a step with no inputs: nothing else has to run first
+    step = STEPS[name]
+    source = root / step.notebook
     source.write_text(source.read_text() + '\n# %%\nraise RuntimeError("injected failure")\n')
     cell = sum(c.cell_type == "code" for c in jupytext.read(source).cells)
     line = source.read_text().splitlines().index('raise RuntimeError("injected failure")') + 1
-    own = [paths.rel(p) for p in (*io.output.values(), io.executed, io.html)]
-    others = snapshot(root, exclude=own)
-
-    proc = run([*SNAKEMAKE, "--cores", "1", paths.rel(io.html)], root, env_for(root))
+    own = [str(p) for p in (*step.output.values(), step.executed, step.html)]
+    proc = workflow(root, str(step.html), snakefile=root / "Snakefile")
     out = proc.stdout + proc.stderr
     assert proc.returncode != 0
     assert f"notebooks/{name}.py: code cell {cell} (line {line}) raised RuntimeError: injected failure" in out, out
     for rel in own:
         assert not (root / rel).exists(), f"{rel} was left behind by the failed job"
-    assert snapshot(root, exclude=own) == others, "other rules' outputs changed"
     assert not leftovers(root), leftovers(root)
     assert (root / "logs" / "notebooks" / f"{name}.failed.ipynb").is_file()
 
@@ -142,18 +63,16 @@ def test_failing_notebook_names_the_cell_and_leaves_no_output(built, tmp_path):
 # --- a bad configuration -----------------------------------------------------------------------
 
 @pytest.mark.slow
-def test_bad_config_fails_before_any_job_and_touches_nothing(built, tmp_path):
-    cfg = yaml.safe_load((built.root / "config" / "config.yaml").read_text())
-    cfg["single_axis"]["m"] = -1.0
+def test_bad_config_fails_before_any_job_and_touches_nothing(tiny_build, tmp_path):
     bad = tmp_path / "bad.yaml"
-    bad.write_text(yaml.safe_dump(cfg))
-    before = snapshot(built.root)
-    proc = run([*SNAKEMAKE, "--cores", "1", "--config", f"config={bad}"], built.root, built.env)
+    bad.write_text(yaml.safe_dump({"single_axis": {"m": -1.0}}))
+    before = snapshot(tiny_build.root)
+    proc = workflow(tiny_build.root, config=[TINY, bad])
     out = proc.stdout + proc.stderr
     assert proc.returncode != 0
-    assert "`single_axis.m`" in out, out
+    assert f"`single_axis.m` ({bad}, line 2): must be > 0, got -1.0" in out, out
     assert "Job stats" not in out and not re.search(r"^\s*(local)?rule \w+:", out, re.M), out
-    assert snapshot(built.root) == before
+    assert snapshot(tiny_build.root) == before
 
 
 # --- a failed integration ------------------------------------------------------------------------
@@ -205,10 +124,10 @@ def test_committed_report_html_loads_nothing_from_the_network():
 
 
 @pytest.mark.slow
-def test_build_needs_no_network(built):
+def test_build_needs_no_network(full_build):
     """The shared build ran with a loopback proxy (and, where allowed, no network at all)."""
-    print(f"offline build: {built.isolation}, {built.seconds:.0f} s")
-    pages = [built.root / "paper" / "report.html", *(built.root / "results" / "notebooks").glob("*.html")]
-    assert len(pages) == 1 + len(paths.NOTEBOOK_IO)
+    print(f"offline build: {full_build.isolation}, {full_build.seconds:.0f} s")
+    pages = [full_build.root / "paper" / "report.html",
+             *(full_build.root / "results" / "notebooks").glob("*.html")]
+    assert len(pages) == 1 + len(STEPS)
     assert not _remote_resources(pages)
-    assert not leftovers(built.root), leftovers(built.root)

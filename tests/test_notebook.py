@@ -1,11 +1,15 @@
 """The notebook runner: parameters reach the notebook, failures name the cell."""
 
 import json
+import sys
+from pathlib import Path
 
 import nbformat
 import pytest
 
-from mems_accel import notebook, paths
+from conftest import ROOT, run
+from mems_accel.pipeline import manifest, notebook, paths
+from mems_accel.pipeline.steps import STEPS
 
 GOOD = '''# %% [markdown]
 # A tiny notebook.
@@ -54,20 +58,53 @@ def test_notebook_without_parameters_cell_is_refused(tmp_path):
         notebook.execute(source, {}, {}, {}, tmp_path / "p.ipynb", tmp_path / "p.html")
 
 
+def test_a_declared_input_that_is_never_opened_fails_the_step(tmp_path):
+    source = tmp_path / "good.py"
+    source.write_text(GOOD)
+    read, unread = tmp_path / "read.txt", tmp_path / "unread.txt"
+    read.write_text("1")
+    unread.write_text("2")
+    reading = GOOD + "\n# %%\nopen(inputs['read']).read()\n"
+    source.write_text(reading)
+    out = {"out": str(tmp_path / "o.txt")}
+    notebook.execute(source, {"x": 1}, {"read": str(read)}, out, tmp_path / "a.ipynb", tmp_path / "a.html")
+    with pytest.raises(notebook.NotebookFailed, match=r"declared inputs never opened: unread: .*unread\.txt"):
+        notebook.execute(source, {"x": 1}, {"read": str(read), "unread": str(unread)}, out,
+                         tmp_path / "b.ipynb", tmp_path / "b.html")
+    assert not (tmp_path / "b.ipynb").exists()
+
+
 def test_every_notebook_has_a_parameters_cell_and_reads_paths_from_the_workflow():
     import jupytext
 
-    for name, io in paths.NOTEBOOK_IO.items():
-        nb = jupytext.read(io.source)
+    for name, step in STEPS.items():
+        nb = jupytext.read(ROOT / step.notebook)
         tagged = [c for c in nb.cells if "parameters" in c.metadata.get("tags", [])]
         assert len(tagged) == 1, name
-        assert f'defaults("{name}")' in tagged[0].source, name
-        text = io.source.read_text()
+        assert f'defaults("{name}")' in tagged[0].source and "workflow = False" in tagged[0].source, name
+        text = (ROOT / step.notebook).read_text()
         assert "figures/" not in text and "results/" not in text, f"{name} names a path itself"
 
 
-def test_defaults_match_what_the_workflow_injects():
+def test_a_hand_run_writes_into_scratch_not_into_the_build(tmp_path, monkeypatch):
+    copy = manifest.project_copy(tmp_path / "project")
+    monkeypatch.chdir(copy / "notebooks")  # where JupyterLab starts a notebook's kernel
+    monkeypatch.delenv(paths.ROOT_VARIABLE, raising=False)
     params, inputs, outputs = notebook.defaults("single_axis_sinusoidal")
     assert set(params) == {"single_axis"}
-    assert outputs["phase_portraits_sinusoidal"].endswith("figures/phase_portraits_sinusoidal.png")
+    for path in outputs.values():
+        assert Path(path).is_relative_to(copy / "scratch"), path
+    assert outputs["phase_portraits_sinusoidal"].endswith("scratch/figures/phase_portraits_sinusoidal.png")
+    _, _, into = notebook.defaults("single_axis_sinusoidal", into_workflow=True)
+    assert into["phase_portraits_sinusoidal"] == str(copy / "figures" / "phase_portraits_sinusoidal.png")
     json.dumps([params, inputs, outputs])  # plain data only
+    assert "scratch/" in (ROOT / ".gitignore").read_text().split()
+
+
+def test_a_notebook_runs_as_a_plain_script_by_hand(tmp_path):
+    copy = manifest.project_copy(tmp_path / "project")
+    proc = run([sys.executable, str(copy / "notebooks" / "schematics.py")], copy / "notebooks",
+               {**manifest.env_for(copy), "PYTHONPATH": str(copy / "src"), "MPLBACKEND": "Agg"})
+    assert proc.returncode == 0, proc.stderr[-2000:]
+    assert (copy / "scratch" / "figures" / "single_axis_schematic.png").is_file()
+    assert not (copy / "figures" / "single_axis_schematic.png").exists()

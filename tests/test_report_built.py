@@ -7,18 +7,22 @@ import pytest
 
 from conftest import ROOT
 
-RESULTS = ROOT / "results"
 SECTIONS = ["Introduction", "Method", "Results: the single-axis accelerometer",
             "Results: the dual-axis accelerometer", "The linear operating range",
             "A commercial-grade device", "Discussion", "Conclusion", "Errata", "References"]
 
 
+pytestmark = pytest.mark.slow
+
+
 @pytest.fixture(scope="module")
-def html():
-    path = ROOT / "paper" / "report.html"
-    if not path.exists() or not (RESULTS / "errata" / "errata.json").exists():
-        pytest.fail("build the report first with the README's setup command")
-    return path.read_text()
+def html(tiny_build):
+    return (tiny_build.root / "paper" / "report.html").read_text()
+
+
+@pytest.fixture(scope="module")
+def results(tiny_build):
+    return tiny_build.root / "results"
 
 
 def test_every_section_is_there(html):
@@ -26,10 +30,11 @@ def test_every_section_is_there(html):
     assert headings == SECTIONS
 
 
-def test_no_placeholder_survives(html):
+def test_no_placeholder_survives(html, tiny_build, monkeypatch):
     assert not re.search(r"\{\{\s*(eq|num|ref|tab):", html)
-    from mems_accel import report
+    from mems_accel.pipeline import report
 
+    monkeypatch.chdir(tiny_build.root)
     for target in ("typst", "html"):  # what the PDF and the HTML were made from
         resolved = report.resolve((ROOT / "paper" / "report.md").read_text(), target)
         assert "{{" not in resolved
@@ -43,7 +48,7 @@ def test_html_loads_nothing_from_the_network(html):
 def test_every_figure_is_embedded_and_numbered(html):
     figures = re.findall(r"<figure[^>]*>.*?</figure>", html, re.S)
     source = (ROOT / "paper" / "report.md").read_text()
-    assert len(figures) == len(re.findall(r"^!\[.*\]\(\.\./figures/.*\)\{#fig-", source, re.M)) >= 16
+    assert len(figures) == len(re.findall(r"^!\[.*\]\(figures/.*\)\{#fig-", source, re.M)) >= 16
     for n, fig in enumerate(figures, start=1):
         assert 'src="data:image/png;base64,' in fig
         assert f"Figure {n}." in fig
@@ -55,11 +60,11 @@ def test_equations_are_numbered_in_order(html):
     assert numbers == list(range(1, len(numbers) + 1)) and len(numbers) > 40
 
 
-def test_errata_rows_each_tie_to_a_check_that_passed(html):
-    errata = json.loads((RESULTS / "errata" / "errata.json").read_text())["errata"]
+def test_errata_rows_each_tie_to_a_check_that_passed(html, results):
+    errata = json.loads((results / "errata" / "errata.json").read_text())["errata"]
     assert len(errata) > 10
     assert all(row["passed"] and row["how"].strip() for row in errata)
-    single = json.loads((RESULTS / "single_axis_derivation" / "checks.json").read_text())
+    single = json.loads((results / "single_axis_derivation" / "checks.json").read_text())
     ran = {c["name"]: c["passed"] for c in single["checks"]}
     for row in single["errata"]:
         assert ran[row["check"]], row["id"]

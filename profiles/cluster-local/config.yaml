@@ -2,7 +2,8 @@
 # script is started in the background by submit.sh. The tests use it to exercise the
 # submission path that a real cluster profile (profiles/slurm) takes.
 executor: cluster-generic
-cluster-generic-submit-cmd: "profiles/cluster-local/submit.sh"
+cluster-generic-submit-cmd: "submit.sh"  # beside this file: Snakemake resolves it here
 jobs: 2
 latency-wait: 5
+seconds-between-status-checks: 1  # a local stand-in answers at once
 rerun-incomplete: true

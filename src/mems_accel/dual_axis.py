@@ -23,28 +23,31 @@ import numpy as np
 from scipy.integrate import solve_ivp
 from scipy.linalg import eigh
 
-from mems_accel import codegen, paths
 from mems_accel._validate import positive as _positive
 from mems_accel._validate import times
 
-# The generated functions as the workflow's dual-axis derivation step saved them.
-NUMERIC_CACHE = paths.RESULTS / "dual_axis_derivation" / "numeric.json"
-_DERIVATION = paths.PACKAGE / "derivation" / "dual_axis.py"
+_GENERATED = []  # the generated functions handed over by use_generated(), if any
+
+
+def use_generated(model):
+    """Use `model` (the derivation's generated functions, e.g. loaded from the workflow's cache).
+
+    `model` has the attributes of :class:`mems_accel.derivation.dual_axis.NumericModel`.  Until
+    this is called, :func:`numeric` derives the functions itself, which takes seconds.
+    """
+    _GENERATED[:] = [model]
+    numeric.cache_clear()
 
 
 @functools.lru_cache(maxsize=None)
 def numeric():
-    """The generated mass matrix, forcing, lengths and energy: from the cache if it is current.
-
-    Loading the cache skips SymPy altogether; without it (or when the derivation has changed
-    since it was written) the functions are derived and lambdified here, which takes seconds.
-    """
-    cached = codegen.load(NUMERIC_CACHE, codegen.source_key(_DERIVATION))
-    if cached is not None:
-        return cached
+    """The generated mass matrix, forcing, lengths and energy of the dual-axis equations."""
+    if _GENERATED:
+        return _GENERATED[0]
     from mems_accel.derivation import dual_axis as derivation
 
     return derivation.generate_numeric()
+
 
 MOTIONS = ("stationary", "revolving", "revolving_spinning")
 REVOLUTION_X = 1.0  # F, amplitude of f(t) [m]

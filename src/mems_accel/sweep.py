@@ -7,21 +7,15 @@ the linearised model.  γ_max is the first γ where that fails.  Each grid point
 workflow job; linearised, the dual axis is the single axis with ω₀ = ω_t and λ = c/m (four
 dampers along the diagonals), which gives the comparison.
 
-Command line (what the sweep rule calls)::
-
-    python -m mems_accel.sweep point --k K --c C --spec JSON --out FILE
+The workflow runs each point through :mod:`mems_accel.pipeline.sweep_point`.
 """
 
-import argparse
-import json
 import math
-import sys
 
 import numpy as np
 from scipy.optimize import brentq
 
 from mems_accel import dual_axis, linearity, single_axis
-from mems_accel.results import write_json
 
 F = dual_axis.REVOLUTION_X  # amplitude of the revolving packaging motion [m]
 
@@ -82,25 +76,3 @@ def run_point(k, c, spec):
         "relative_difference": None if g_dual is None else (g_dual - g_single) / g_single,
         "solves": solves,
     }
-
-
-def main(argv=None):
-    parser = argparse.ArgumentParser(description="One grid point of the dual-axis sweep.")
-    sub = parser.add_subparsers(dest="command", required=True)
-    point = sub.add_parser("point")
-    point.add_argument("--k", type=float, required=True)
-    point.add_argument("--c", type=float, required=True)
-    point.add_argument("--spec", required=True, help="the sweep section of the config, as JSON")
-    point.add_argument("--out", required=True)
-    args = parser.parse_args(argv)
-    spec = json.loads(args.spec)
-    print(f"sweep point k={args.k:g} N/m, c={args.c:g} N s/m ...", file=sys.stderr, flush=True)
-    result = run_point(args.k, args.c, spec)
-    write_json(args.out, result)
-    print(f"  gamma_max = {result['gamma_max_dual']} rad/s after {result['solves']} solves",
-          file=sys.stderr)
-    return 0
-
-
-if __name__ == "__main__":
-    sys.exit(main())

@@ -331,15 +331,6 @@ def generate_numeric():
 NUMERIC_NAMESPACES = {"mass_matrix": "numpy", "forcing": "math", "lengths": "numpy", "energy": "numpy"}
 
 
-def save_numeric(path):
-    """Save the generated functions' source to `path`, for :func:`mems_accel.codegen.load`."""
-    from mems_accel import codegen
-
-    num = generate_numeric()
-    functions = {name: (getattr(num, name), ns) for name, ns in NUMERIC_NAMESPACES.items()}
-    codegen.save(path, codegen.source_key(__file__), functions)
-
-
 # ---------------------------------------------------------------------------------------------
 # Errata of the seed
 # ---------------------------------------------------------------------------------------------

@@ -2,14 +2,14 @@
 
 ``figures/SHA256SUMS`` (``paths.MANIFEST``) holds one line per file the workflow commits, in
 ``sha256sum`` format (``<hex>  <path from the project root>``, sorted by path): every figure a
-notebook writes (the outputs in ``paths.NOTEBOOK_IO`` under ``paths.FIGURES``) and
+notebook step writes (its outputs under ``figures/``, :func:`steps.figure_files`) and
 ``paper/report.pdf``.  From the project root, ``sha256sum -c figures/SHA256SUMS`` checks it too.
 
 Command line::
 
-    python -m mems_accel.manifest check [--against DIR]   # the files (of DIR) match? exit 1 if not
-    python -m mems_accel.manifest accept [--from DIR]     # take new figures after review
-    python -m mems_accel.manifest write                   # rewrite the manifest from the files
+    python -m mems_accel.pipeline.manifest check [--against DIR]   # the files (of DIR) match? exit 1 if not
+    python -m mems_accel.pipeline.manifest accept [--from DIR]     # take new figures after review
+    python -m mems_accel.pipeline.manifest write                   # rewrite the manifest from the files
 
 ``check`` names every file that differs, is missing, or is in ``figures/`` without being in the
 manifest.  For a PNG that differs (for a GIF: its first differing frame) it writes, into
@@ -28,12 +28,13 @@ import sys
 from dataclasses import dataclass
 from pathlib import Path
 
-from mems_accel import paths
-from mems_accel.results import atomic_write
+from mems_accel.pipeline import paths
+from mems_accel.pipeline.steps import figure_files
+from mems_accel.pipeline.results import atomic_write
 
-REPORT_PDF = paths.PAPER / "report.pdf"
+REPORT_PDF = paths.REPORT_PDF
 DIFFS = paths.RESULTS / "figure-diffs"
-ACCEPT = ".venv/bin/python -m mems_accel.manifest accept"
+ACCEPT = ".venv/bin/python -m mems_accel.pipeline.manifest accept"
 
 
 @dataclass(frozen=True)
@@ -50,13 +51,7 @@ class Problem:
 
 def expected_files():
     """Paths (relative to the root, sorted) of every figure the workflow writes, and the PDF."""
-    figures = paths.FIGURES.resolve()
-    names = {paths.rel(REPORT_PDF)}
-    for io in paths.NOTEBOOK_IO.values():
-        for out in io.output.values():
-            if Path(out).resolve().is_relative_to(figures):
-                names.add(paths.rel(out))
-    return sorted(Path(n).as_posix() for n in names)
+    return sorted(p.as_posix() for p in [REPORT_PDF, *figure_files()])
 
 
 def digest(path):
@@ -67,8 +62,14 @@ def digest(path):
     return h.hexdigest()
 
 
-def read_manifest(path=paths.MANIFEST):
-    """``{relative path: sha256}`` from a ``sha256sum``-format file."""
+def _root():
+    """The checkout these commands work on: the one holding the working directory."""
+    return paths.checkout()
+
+
+def read_manifest(path=None):
+    """``{relative path: sha256}`` from a ``sha256sum``-format file (default: the checkout's)."""
+    path = _root() / paths.MANIFEST if path is None else path
     entries = {}
     for number, line in enumerate(Path(path).read_text().splitlines(), start=1):
         if not line.strip():
@@ -86,7 +87,7 @@ def format_manifest(entries):
 
 def outputs_to_rebuild():
     """What a clean build must write itself: every figure, and the report PDF and HTML."""
-    return {*expected_files(), paths.rel(paths.PAPER / "report.html")}
+    return {*expected_files(), paths.REPORT_HTML.as_posix()}
 
 
 def project_copy(dest):
@@ -96,12 +97,12 @@ def project_copy(dest):
     (Snakemake skips a job whose outputs exist, even if the intermediate results are gone).
     """
     listed = subprocess.run(["git", "ls-files", "-z", "--cached", "--others", "--exclude-standard"],
-                            cwd=paths.ROOT, capture_output=True, check=True).stdout.decode()
+                            cwd=_root(), capture_output=True, check=True).stdout.decode()
     skip = outputs_to_rebuild()
-    figures = paths.rel(paths.FIGURES)
+    figures = paths.FIGURES.as_posix()
     dest = Path(dest)
     for name in filter(None, listed.split("\0")):
-        src = paths.ROOT / name
+        src = _root() / name
         in_figures = Path(name).parent.as_posix() == figures
         if name in skip or (in_figures and Path(name).name != paths.MANIFEST.name):
             continue
@@ -113,31 +114,34 @@ def project_copy(dest):
 
 
 def env_for(root, **extra):
-    """The environment in which `root`'s own code runs, with `root` as the project root."""
-    env = {k: v for k, v in os.environ.items() if k not in ("MEMS_ACCEL_ROOT", "PYTHONPATH")}
-    env.update(MEMS_ACCEL_ROOT=str(root), PYTHONPATH=str(Path(root) / "src"), **extra)
+    """An environment for building `root` that leaks no other checkout's code or root into it.
+
+    The Snakefile puts its own ``src/`` first on the path; nothing else should choose the code.
+    """
+    env = {k: v for k, v in os.environ.items() if k not in (paths.ROOT_VARIABLE, "PYTHONPATH")}
+    env.update(**extra)
     return env
 
 
 def _strays(root, listed):
     """Files in ``figures/`` that the manifest does not list, and temporary files in ``paper/``."""
     root = Path(root)
-    figures = root / paths.rel(paths.FIGURES)
+    figures = root / paths.FIGURES
     found = []
     if figures.is_dir():
         for p in sorted(figures.rglob("*")):
             name = p.relative_to(root).as_posix()
             if p.is_file() and p.name != paths.MANIFEST.name and name not in listed:
                 found.append(name)
-    paper = root / paths.rel(paths.PAPER)
+    paper = root / paths.PAPER
     if paper.is_dir():
         found += sorted(p.relative_to(root).as_posix() for p in paper.glob(".*.tmp*"))
     return found
 
 
-def compare(root=paths.ROOT, manifest=paths.MANIFEST):
+def compare(root=None, manifest=None):
     """Every way the files under `root` disagree with `manifest` and with the workflow's outputs."""
-    root = Path(root)
+    root = _root() if root is None else Path(root)
     entries = read_manifest(manifest)
     expected = expected_files()
     problems = [Problem("unlisted output", n, "the workflow writes it; the manifest lacks it")
@@ -158,8 +162,8 @@ def _reference(name, want, against):
     """The committed bytes of `name` (those the manifest hashes), if they can be found."""
     candidates = []
     if against is not None:
-        candidates.append(lambda: (paths.ROOT / name).read_bytes())
-    candidates.append(lambda: subprocess.run(["git", "show", f"HEAD:{name}"], cwd=paths.ROOT,
+        candidates.append(lambda: (_root() / name).read_bytes())
+    candidates.append(lambda: subprocess.run(["git", "show", f"HEAD:{name}"], cwd=_root(),
                                              capture_output=True, check=True).stdout)
     for get in candidates:
         try:
@@ -253,15 +257,15 @@ def _png_diff(expected, kept):
 
 def check(against=None, diffs=DIFFS):
     """Compare the files (of the tree `against`, else this project) with the manifest; 0 if equal."""
-    root = Path(against) if against is not None else paths.ROOT
+    root = Path(against) if against is not None else _root()
     try:
         problems = compare(root)
     except FileNotFoundError:
-        print(f"error: {paths.rel(paths.MANIFEST)} does not exist; create it with "
-              "`python -m mems_accel.manifest write`", file=sys.stderr)
+        print(f"error: {paths.MANIFEST} does not exist; create it with "
+              "`python -m mems_accel.pipeline.manifest write`", file=sys.stderr)
         return 1
     if not problems:
-        print(f"{len(read_manifest())} files match {paths.rel(paths.MANIFEST)} (in {root})")
+        print(f"{len(read_manifest())} files match {paths.MANIFEST} (in {root})")
         return 0
     diffs = Path(diffs)
     shutil.rmtree(diffs, ignore_errors=True)  # no stale diffs from an earlier check
@@ -271,36 +275,37 @@ def check(against=None, diffs=DIFFS):
         if problem.kind == "differs":
             print("\n".join(_explain(problem, root, entries, diffs, against)))
     source = f" --from {against}" if against is not None else ""
-    print(f"\n{len(problems)} problem(s) against {paths.rel(paths.MANIFEST)}. If the changes are "
+    print(f"\n{len(problems)} problem(s) against {paths.MANIFEST}. If the changes are "
           f"intended, review the diffs, then accept them with:\n  {ACCEPT}{source}")
     return 1
 
 
-def write(root=paths.ROOT):
+def write(root=None):
     """Rewrite the manifest from the files under `root` (which must all exist)."""
-    root = Path(root)
+    root = _root() if root is None else Path(root)
     missing = [n for n in expected_files() if not (root / n).is_file()]
     if missing:
         raise FileNotFoundError("build first; missing: " + ", ".join(missing))
     entries = {n: digest(root / n) for n in expected_files()}
-    atomic_write(paths.MANIFEST, format_manifest(entries))
+    atomic_write(_root() / paths.MANIFEST, format_manifest(entries))
     return entries
 
 
 def accept(source=None):
     """Copy the figures and the PDF from the tree `source` into place and rewrite the manifest."""
-    src = Path(source).resolve() if source is not None else paths.ROOT.resolve()
+    root = _root()
+    src = Path(source).resolve() if source is not None else root
     names = expected_files()
     missing = [n for n in names if not (src / n).is_file()]
     if missing:
         print(f"error: {src} lacks {', '.join(missing)}; build it first", file=sys.stderr)
         return 1
-    old = read_manifest() if paths.MANIFEST.exists() else {}
-    if src != paths.ROOT.resolve():
+    old = read_manifest() if (root / paths.MANIFEST).exists() else {}
+    if src != root:
         for name in names:
-            atomic_write(paths.ROOT / name, (src / name).read_bytes())
-    for name in _strays(paths.ROOT, set(names)):
-        (paths.ROOT / name).unlink()
+            atomic_write(root / name, (src / name).read_bytes())
+    for name in _strays(root, set(names)):
+        (root / name).unlink()
         print(f"removed {name}: no workflow output")
     entries = write()
     for name in names:
@@ -308,7 +313,7 @@ def accept(source=None):
             print(f"accepted {name}" + ("" if name in old else " (new)"))
     for name in sorted(set(old) - set(entries)):
         print(f"dropped {name} from the manifest")
-    print(f"{paths.rel(paths.MANIFEST)}: {len(entries)} files")
+    print(f"{paths.MANIFEST}: {len(entries)} files")
     return 0
 
 
@@ -318,7 +323,7 @@ def main(argv=None):
     p_check = sub.add_parser("check", help="compare the files with the manifest; exit 1 on any difference")
     p_check.add_argument("--against", metavar="DIR", help="a rebuilt copy of the project to check instead")
     p_check.add_argument("--diffs", metavar="DIR", default=DIFFS,
-                         help=f"where to put diffs and regenerated files (default {paths.rel(DIFFS)})")
+                         help=f"where to put diffs and regenerated files (default {DIFFS})")
     p_accept = sub.add_parser("accept", help="take the regenerated figures and PDF and rewrite the manifest")
     p_accept.add_argument("--from", dest="source", metavar="DIR",
                           help="a rebuilt copy of the project (default: this working tree)")
@@ -333,7 +338,7 @@ def main(argv=None):
     except FileNotFoundError as err:
         print(f"error: {err}", file=sys.stderr)
         return 1
-    print(f"{paths.rel(paths.MANIFEST)}: {len(entries)} files")
+    print(f"{paths.MANIFEST}: {len(entries)} files")
     return 0
 
 

@@ -1,6 +1,6 @@
-"""Figures of the single-axis model; every figure uses the style of :mod:`mems_accel.style`."""
+"""Figures of the single-axis model; every figure uses the style of :mod:`mems_accel.figures.style`."""
 
-from mems_accel import style
+from mems_accel.figures import style
 
 CASE_COLORS = ("C0", "C1", "C2", "C3", "C4")
 

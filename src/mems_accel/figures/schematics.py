@@ -13,7 +13,7 @@ def zigzag(x0, x1, y, turns=6, amplitude=0.06):
     return x0 + (x1 - x0) * s, y + offsets
 
 
-def single_axis(ax, h=1.0, f=0.0, q1=0.15):
+def draw_single_axis(ax, h=1.0, f=0.0, q1=0.15):
     """Packaging of width `h` centred at `f`, proof mass at f + `q1`, spring and damper."""
     from mems_accel.derivation import single_axis as sa  # SymPy only for this drawing
 
@@ -94,6 +94,6 @@ class DualAxisDrawing:
         return [self.packaging, self.mass, *self.springs, self.centre]
 
 
-def dual_axis(ax, alpha, beta, centre=None, broken=False):
+def draw_dual_axis(ax, alpha, beta, centre=None, broken=False):
     """Draw the dual-axis model once; see :class:`DualAxisDrawing`."""
     return DualAxisDrawing(ax, alpha, beta, centre, broken)

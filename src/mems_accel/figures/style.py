@@ -2,21 +2,21 @@
 
 Every figure goes through :func:`savefig`, which drops the metadata that would change from
 one build to the next (software version, creation date), so a figure's bytes depend on the
-code and the pinned packages alone.
+code and the pinned packages alone.  The figure stays open, so that a notebook shows it under
+its cell; the backend is whatever the process has (inline in a notebook, Agg in a script).
 """
 
+import io
 import os
 from pathlib import Path
 
-import matplotlib
+import matplotlib.pyplot as plt
 
-matplotlib.use("Agg")
-import matplotlib.pyplot as plt  # noqa: E402
+from mems_accel.pipeline.results import atomic_write
 
-from mems_accel import paths  # noqa: E402
-
+STYLE = Path(__file__).with_name("matplotlibrc")
 os.environ.setdefault("SOURCE_DATE_EPOCH", "0")
-plt.style.use(paths.MATPLOTLIBRC)
+plt.style.use(STYLE)
 
 _NO_METADATA = {
     ".png": {"Software": None},
@@ -26,14 +26,12 @@ _NO_METADATA = {
 
 
 def savefig(fig, path):
-    """Write `fig` to `path` without run-specific metadata and close it."""
+    """Write `fig` to `path` without run-specific metadata, atomically; return the path."""
     path = Path(path)
-    path.parent.mkdir(parents=True, exist_ok=True)
-    tmp = path.with_name(f".{path.name}.tmp{path.suffix}")
-    fig.savefig(tmp, metadata=_NO_METADATA.get(path.suffix.lower(), {}))
-    os.replace(tmp, path)  # a killed build leaves no half-written figure behind
-    plt.close(fig)
-    return path
+    buffer = io.BytesIO()
+    fig.savefig(buffer, format=path.suffix.lstrip(".").lower(),
+                metadata=_NO_METADATA.get(path.suffix.lower(), {}))
+    return atomic_write(path, buffer.getvalue())
 
 
 def figure(*args, **kwargs):

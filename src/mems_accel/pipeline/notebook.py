@@ -1,14 +1,18 @@
 """Run a jupytext notebook as one workflow step.
 
-The workflow hands each notebook its parameters and its file paths by injecting a cell right
-after the cell tagged ``parameters`` (the papermill convention), executes it in a fresh
-kernel, and keeps the executed notebook and an HTML rendering of it.  A failing cell fails
-the step with the notebook and the cell named; nothing is written but a copy of the failed
-notebook under ``logs/``.
+The workflow hands each notebook its parameters and its file paths in a cell that takes the
+place of the cell tagged ``parameters`` (which holds the hand-run defaults), executes it in a fresh
+kernel in the build folder, and keeps the executed notebook and an HTML rendering of it.  A
+failing cell fails the step with the notebook and the cell named; nothing is written but a
+copy of the failed notebook under ``logs/``.  Every declared input must be opened by the
+notebook: a step that declares a file it never reads fails too.
 
 Command line (what the rules call)::
 
-    python -m mems_accel.notebook NAME --spec '{"params": ..., "inputs": ..., "outputs": ...}'
+    python -m mems_accel.pipeline.notebook NOTEBOOK --spec JSON --ipynb OUT --html OUT
+
+Opened by hand, a notebook's parameters cell calls :func:`defaults`: the same configuration
+the workflow uses, inputs from the checkout's last build, and outputs in ``scratch/``.
 """
 
 import argparse
@@ -20,21 +24,32 @@ import sys
 import tempfile
 from pathlib import Path
 
-from mems_accel import paths
+from mems_accel.pipeline import paths
+from mems_accel.pipeline.steps import STEPS, inputs_of, params_of
+
+CSS = Path(__file__).with_name("notebook.css")
 
 
-def defaults(name):
-    """Parameters and paths a notebook uses when opened by hand: the same the workflow gives."""
-    from mems_accel import config
+def defaults(name, into_workflow=False):
+    """Parameters and paths for a notebook opened by hand.
 
-    io = paths.NOTEBOOK_IO[name]
-    cfg = config.load()
-    params = {section: cfg[section] for section in io.config}
-    return params, _strings(io.input), _strings(io.output)
+    The configuration and inputs are the checkout's own (``config/config.yaml``, the last
+    build's results); outputs go to ``scratch/`` unless `into_workflow`, so that a hand run
+    never changes what the workflow built.
+    """
+    from mems_accel.pipeline import config
+
+    root = paths.checkout()
+    step = STEPS[name]
+    cfg = config.load(root / paths.CONFIG, schema=config.load_schema(root / paths.SCHEMA))
+    outputs_root = root if into_workflow else root / paths.SCRATCH
+    return (params_of(step, cfg), _absolute(inputs_of(step, cfg), root),
+            _absolute(step.output, outputs_root))
 
 
-def _strings(mapping):
-    return {key: str(value) for key, value in mapping.items()}
+def _absolute(files, root):
+    return {role: [str(root / p) for p in path] if isinstance(path, list) else str(root / path)
+            for role, path in files.items()}
 
 
 def _injected_cell(params, inputs, outputs):
@@ -42,6 +57,7 @@ def _injected_cell(params, inputs, outputs):
 
     source = "\n".join([
         "# Parameters injected by the workflow.",
+        "workflow = True",
         f"params = {params!r}",
         f"inputs = {inputs!r}",
         f"outputs = {outputs!r}",
@@ -49,11 +65,22 @@ def _injected_cell(params, inputs, outputs):
     return nbformat.v4.new_code_cell(source, metadata={"tags": ["injected-parameters"]})
 
 
+# Cells the runner adds around the notebook to learn which files it opened; not kept.
+_AUDIT_START = """import os as _os, sys as _sys
+_opened = set()
+def _audit(event, args):
+    if event == "open" and isinstance(args[0], (str, bytes, _os.PathLike)):
+        _opened.add(_os.path.realpath(_os.fsdecode(args[0])))
+_sys.addaudithook(_audit)
+del _audit"""
+_AUDIT_END = "import json as _json; print(_json.dumps(sorted(_opened)))"
+
+
 def _inject(nb, cell):
     tagged = [i for i, c in enumerate(nb.cells) if "parameters" in c.metadata.get("tags", [])]
     if not tagged:
         raise ValueError("the notebook has no cell tagged 'parameters'")
-    nb.cells.insert(tagged[0] + 1, cell)
+    nb.cells[tagged[0]] = cell  # the hand-run defaults are not needed, nor run
 
 
 class NotebookFailed(RuntimeError):
@@ -62,8 +89,8 @@ class NotebookFailed(RuntimeError):
 
 def _failure(source, nb):
     """Name the failing cell as the author sees it: its number and line in `source`."""
-    code_cells = [c for c in nb.cells if c.cell_type == "code"
-                  and "injected-parameters" not in c.metadata.get("tags", [])]
+    code_cells = [c for c in nb.cells if c.cell_type == "code"]  # the injected cell is in
+    # the parameters cell's place, so the numbers are the author's
     lines = Path(source).read_text().splitlines()
     for number, cell in enumerate(code_cells, start=1):
         for out in cell.get("outputs", []):
@@ -83,17 +110,18 @@ def execute(source, params, inputs, outputs, ipynb, html, timeout=600):
     # is started first, so that it boots while this process reads the notebook.
     sockets = tempfile.mkdtemp(prefix="mems-accel-kernel-")
     km = KernelManager(kernel_name="python3", transport="ipc", ip=os.path.join(sockets, "kernel"))
-    km.start_kernel()
+    km.start_kernel(cwd=os.getcwd())
     try:
-        nb = _run(source, km, params, inputs, outputs, timeout)
+        nb, opened = _run(source, km, params, inputs, outputs, timeout)
     finally:
         km.shutdown_kernel(now=True)  # the client does not own a kernel it was handed
         shutil.rmtree(sockets, ignore_errors=True)
+    _check_inputs_read(source, inputs, opened)
     _write(nb, ipynb, html)
 
 
 def _run(source, km, params, inputs, outputs, timeout):
-    """Execute the notebook in the started kernel `km`; return it with its outputs."""
+    """Execute the notebook in the started kernel `km`; return it and the files it opened."""
     import jupytext
     import nbformat
     from nbclient import NotebookClient
@@ -101,15 +129,30 @@ def _run(source, km, params, inputs, outputs, timeout):
 
     nb = jupytext.read(source)
     _inject(nb, _injected_cell(params, inputs, outputs))
-    client = NotebookClient(nb, km=km, timeout=timeout, resources={"metadata": {"path": str(paths.ROOT)}})
+    nb.cells.insert(0, nbformat.v4.new_code_cell(_AUDIT_START))
+    nb.cells.append(nbformat.v4.new_code_cell(_AUDIT_END))
+    client = NotebookClient(nb, km=km, timeout=timeout, resources={"metadata": {"path": os.getcwd()}})
     try:
         client.execute()
     except CellExecutionError:
+        del nb.cells[0], nb.cells[-1]
         failed = paths.LOGS / "notebooks" / f"{Path(source).stem}.failed.ipynb"
         failed.parent.mkdir(parents=True, exist_ok=True)
         nbformat.write(nb, failed)
         raise NotebookFailed(_failure(source, nb) + f"\n  executed notebook kept at {failed}") from None
-    return nb
+    opened = json.loads(nb.cells[-1].outputs[0]["text"])
+    del nb.cells[0], nb.cells[-1]
+    return nb, opened
+
+
+def _check_inputs_read(source, inputs, opened):
+    """Fail if the notebook never opened a file it declares as an input."""
+    opened = set(opened)
+    unread = [f"{role}: {path}" for role, value in inputs.items()
+              for path in (value if isinstance(value, list) else [value])
+              if os.path.realpath(path) not in opened]
+    if unread:
+        raise NotebookFailed(f"{source}: declared inputs never opened: " + "; ".join(unread))
 
 
 def _write(nb, ipynb, html):
@@ -120,14 +163,15 @@ def _write(nb, ipynb, html):
     """
     import nbformat
 
-    from mems_accel.report import render_html
+    from mems_accel.pipeline.report import render_html
 
     Path(ipynb).parent.mkdir(parents=True, exist_ok=True)
     tmp = Path(ipynb).with_name(f".{Path(ipynb).name}.tmp")
     nbformat.write(nb, tmp)
     os.replace(tmp, ipynb)  # a killed job leaves no half-written notebook
     with tempfile.TemporaryDirectory() as folder:
-        render_html(_markdown(nb, Path(folder)), html, title=Path(ipynb).stem, resource_dir=folder)
+        render_html(_markdown(nb, Path(folder)), html, css=CSS, title=Path(ipynb).stem,
+                    resource_dir=folder)
 
 
 def _markdown(nb, folder):
@@ -163,13 +207,14 @@ def _output(out, image):
 
 def main(argv=None):
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    parser.add_argument("name", help="notebook name, a key of mems_accel.paths.NOTEBOOK_IO")
+    parser.add_argument("notebook", help="the jupytext notebook to run")
     parser.add_argument("--spec", required=True, help="JSON object with params, inputs and outputs")
+    parser.add_argument("--ipynb", required=True, help="where to write the executed notebook")
+    parser.add_argument("--html", required=True, help="where to write its HTML rendering")
     args = parser.parse_args(argv)
     spec = json.loads(args.spec)
-    io = paths.NOTEBOOK_IO[args.name]
     try:
-        execute(io.source, spec["params"], spec["inputs"], spec["outputs"], io.executed, io.html)
+        execute(args.notebook, spec["params"], spec["inputs"], spec["outputs"], args.ipynb, args.html)
     except NotebookFailed as err:
         print(f"error: {err}", file=sys.stderr)
         return 1

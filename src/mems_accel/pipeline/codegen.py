@@ -17,7 +17,10 @@ from types import SimpleNamespace
 
 import numpy as np
 
-from mems_accel.results import atomic_write
+from mems_accel.pipeline.results import atomic_write
+
+# The module whose source keys the dual-axis cache: the running package's own derivation.
+DUAL_AXIS_DERIVATION = Path(__file__).parents[1] / "derivation" / "dual_axis.py"
 
 # What lambdify's "math" and "numpy" printers expect to find by name.
 _NAMESPACES = {
@@ -54,3 +57,34 @@ def load(path, key):
         exec(compile(entry["source"], f"<generated {name}>", "exec"), namespace)  # noqa: S102
         functions[name] = namespace["_lambdifygenerated"]
     return SimpleNamespace(**functions)
+
+
+class StaleCache(RuntimeError):
+    """The generated code is missing, or was written by another derivation or SymPy version."""
+
+
+def save_dual_axis(path):
+    """Save the generated dual-axis functions' source to `path`."""
+    from mems_accel.derivation import dual_axis as derivation
+
+    num = derivation.generate_numeric()
+    functions = {name: (getattr(num, name), ns) for name, ns in derivation.NUMERIC_NAMESPACES.items()}
+    save(path, source_key(DUAL_AXIS_DERIVATION), functions)
+
+
+def load_dual_axis(path, required=True):
+    """The generated dual-axis functions saved at `path`, handed to the model.
+
+    With `required` (inside a workflow job), a missing or stale file raises StaleCache naming
+    it; otherwise the functions are derived afresh, which takes seconds.
+    """
+    from mems_accel import dual_axis
+
+    model = load(path, source_key(DUAL_AXIS_DERIVATION))
+    if model is None and required:
+        state = "is stale" if Path(path).exists() else "does not exist"
+        raise StaleCache(f"generated dual-axis code {path} {state}; the dual-axis derivation "
+                         "step writes it")
+    if model is not None:
+        dual_axis.use_generated(model)
+    return dual_axis.numeric()

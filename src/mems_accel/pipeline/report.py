@@ -14,7 +14,7 @@ build; the outputs are written only when everything resolved.
 
 Command line::
 
-    python -m mems_accel.report paper/report.md --pdf paper/report.pdf --html paper/report.html
+    python -m mems_accel.pipeline.report paper/report.md --pdf paper/report.pdf --html paper/report.html
 """
 
 import argparse
@@ -25,8 +25,8 @@ import tempfile
 from dataclasses import dataclass, field
 from pathlib import Path
 
-from mems_accel import paths
-from mems_accel.results import atomic_write, read_json
+from mems_accel.pipeline import paths
+from mems_accel.pipeline.results import atomic_write, read_json
 
 PLACEHOLDER = re.compile(r"\{\{(eq|num|ref|tab):([A-Za-z0-9_]+)\.([A-Za-z0-9_-]+)\}\}")
 FIGURE = re.compile(r"^!\[(?P<caption>.*)\]\((?P<path>[^)]+)\)\{#(?P<id>fig-[A-Za-z0-9_-]+)[^}]*\}\s*$")
@@ -45,13 +45,20 @@ class Resolver:
     """Looks values up in the results folder and numbers equations and figures."""
 
     results: Path = paths.RESULTS
+    declared: frozenset = None  # the files the report's rule declares; None: any file
     _cache: dict = field(default_factory=dict)
     numbers: dict = field(default_factory=dict)  # "nb.key" or "fig-id" -> its number
+
+    def allowed(self, path):
+        """Raise unless `path` is one of the declared inputs (when they are known)."""
+        if self.declared is not None and Path(path).resolve() not in self.declared:
+            raise ReportError(f"{path} is not a declared input of the report")
 
     def lookup(self, kind, notebook, key):
         table = {"eq": "equations", "num": "numbers", "tab": "tables"}[kind]
         path = self.results / notebook / f"{table}.json"
         if path not in self._cache:
+            self.allowed(path)
             if not path.exists():
                 raise ReportError(f"{path} does not exist (needed for {{{{{kind}:{notebook}.{key}}}}})")
             self._cache[path] = read_json(path)
@@ -81,14 +88,15 @@ def _equation_block(latex, label, number, target):
     return f"$${latex}$$"  # Typst numbers display equations itself, in the same order
 
 
-def _figure_line(m, numbers, source_dir):
-    path = (source_dir / m["path"]).resolve()
+def _figure_line(m, numbers, resolver):
+    path = Path(m["path"]).resolve()
+    resolver.allowed(path)
     if not path.exists():
         raise ReportError(f"figure {m['path']} ({m['id']}) does not exist")
     return f"![**{numbers[m['id']]}.** {m['caption']}]({path}){{#{m['id']}}}"
 
 
-def resolve(text, target, resolver=None, source_dir=paths.PAPER):
+def resolve(text, target, resolver=None):
     """Fill every placeholder of `text` for `target` ("typst" or "html")."""
     resolver = resolver or Resolver()
     lines = text.splitlines()
@@ -101,7 +109,7 @@ def resolve(text, target, resolver=None, source_dir=paths.PAPER):
         else:
             line = PLACEHOLDER.sub(lambda p: _inline(p, numbers, resolver), line)
             m = FIGURE.match(line)
-            out.append(_figure_line(m, numbers, source_dir) if m else line)
+            out.append(_figure_line(m, numbers, resolver) if m else line)
     resolved = "\n".join(out) + "\n"
     if leftover := LEFTOVER.findall(resolved):
         raise ReportError(f"unresolved placeholders: {sorted(set(leftover))}")
@@ -134,7 +142,7 @@ def pandoc(args, text, cwd=None):
     return proc.stdout
 
 
-def render_pdf(markdown, pdf, template=paths.PAPER / "template.typ"):
+def render_pdf(markdown, pdf, template):
     """Markdown → Typst (pandoc) → PDF (typst), with no system fonts and no date."""
     import typst
 
@@ -146,7 +154,7 @@ def render_pdf(markdown, pdf, template=paths.PAPER / "template.typ"):
     atomic_write(pdf, data)
 
 
-def render_html(markdown, html, css=paths.PAPER / "report.css", title="report", resource_dir=None):
+def render_html(markdown, html, css, title="report", resource_dir=None):
     """Markdown → one self-contained HTML file: MathML for math, images embedded."""
     args = ["-f", "markdown", "-t", "html5", "--standalone", "--mathml", "--embed-resources",
             f"--css={Path(css).resolve()}", f"--metadata=pagetitle:{title}"]
@@ -161,25 +169,42 @@ def _offline(text, html):
         raise ReportError(f"{html} would load a resource from the network: {found[0]}")
 
 
-def build(source, pdf, html):
-    """Resolve `source` for both targets and write `pdf` and `html`."""
+def build(source, pdf, html, template, css, results=None, captions=()):
+    """Resolve `source` for both targets and write `pdf`, `html` and the figure `captions`.
+
+    `results` are the files the report may read (its rule's inputs); None allows any.
+    """
     text = Path(source).read_text()
-    resolver = Resolver()
-    source_dir = Path(source).resolve().parent
-    typst_md = resolve(text, "typst", resolver, source_dir)
-    html_md = resolve(text, "html", resolver, source_dir)
-    render_pdf(typst_md, pdf)
-    render_html(html_md, html)
+    declared = None if results is None else frozenset(Path(r).resolve() for r in results)
+    resolver = Resolver(declared=declared)
+    typst_md = resolve(text, "typst", resolver)
+    html_md = resolve(text, "html", resolver)
+    render_pdf(typst_md, pdf, template)
+    render_html(html_md, html, css)
+    write_captions(text, resolver, captions)
+
+
+def write_captions(text, resolver, captions):
+    """Each figure's caption as reStructuredText, for Snakemake's report (``--report``)."""
+    found = {Path(m["path"]).stem: m["caption"] for m in map(FIGURE.match, text.splitlines()) if m}
+    for path in map(Path, captions):
+        caption = found.get(path.stem, "A figure of the workflow that the report does not show.")
+        caption = PLACEHOLDER.sub(lambda p: _inline(p, {}, resolver) if p[1] != "ref" else "", caption)
+        atomic_write(path, pandoc(["-f", "markdown", "-t", "rst"], caption))
 
 
 def main(argv=None):
     parser = argparse.ArgumentParser(description="Build the report from paper/report.md.")
     parser.add_argument("source")
+    parser.add_argument("--template", required=True, help="the Typst template of the PDF")
+    parser.add_argument("--css", required=True, help="the style sheet of the HTML")
+    parser.add_argument("--results", nargs="*", help="the files the report may read")
     parser.add_argument("--pdf", required=True)
     parser.add_argument("--html", required=True)
+    parser.add_argument("--captions", nargs="*", default=[], help="figure captions to write (.rst)")
     args = parser.parse_args(argv)
     try:
-        build(args.source, args.pdf, args.html)
+        build(args.source, args.pdf, args.html, args.template, args.css, args.results, args.captions)
     except ReportError as err:
         print(f"error: {err}", file=sys.stderr)
         return 1

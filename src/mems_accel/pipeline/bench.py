@@ -1,6 +1,6 @@
 """Benchmarks of the pipeline, as medians over repeated runs; writes paper/benchmarks.md.
 
-    python -m mems_accel.bench [--runs N] [--skip-cold]
+    python -m mems_accel.pipeline.bench [--runs N] [--skip-cold]
 
 Measured: the cold build of a clean copy of the project, the no-op rebuild, each rule's time
 (Snakemake's ``benchmark:`` files of the cold build), the overhead of running a notebook
@@ -22,7 +22,7 @@ from pathlib import Path
 
 import numpy as np
 
-from mems_accel import manifest, paths
+from mems_accel.pipeline import manifest, paths
 
 TARGETS = {"cold build": 30.0, "no-op rebuild": 2.0, "notebook overhead": 1.5}  # seconds
 EMPTY_NOTEBOOK = '# %% tags=["parameters"]\nparams, inputs, outputs = {}, {}, {}\n\n# %%\nx = 1\n'
@@ -64,7 +64,7 @@ def notebook_overhead(runs):
     source = tmp / "empty.py"
     source.write_text(EMPTY_NOTEBOOK)
     runner = [sys.executable, "-c",
-              "from mems_accel.notebook import execute; "
+              "from mems_accel.pipeline.notebook import execute; "
               f"execute({str(source)!r}, {{}}, {{}}, {{}}, {str(tmp / 'e.ipynb')!r}, {str(tmp / 'e.html')!r})"]
     script = [sys.executable, str(source)]
     pairs = [(_wall(runner, tmp), _wall(script, tmp)) for _ in range(runs)]
@@ -72,7 +72,7 @@ def notebook_overhead(runs):
     return [a for a, _ in pairs], [b for _, b in pairs]
 
 
-def dual_axis(runs):
+def dual_axis_rhs(runs):
     """Generated against hand-written NumPy right-hand side: per call, and a full solve."""
     from scipy.integrate import solve_ivp
 
@@ -140,11 +140,11 @@ def main(argv=None):
         parser.error("`--runs` must be at least 1")
     cold, noop, rules = ([], [], {}) if args.skip_cold else builds(args.runs)
     runner, script = notebook_overhead(args.runs)
-    per_call, solves, errors = dual_axis(args.runs)
+    per_call, solves, errors = dual_axis_rhs(args.runs)
     text = table(cold, noop, rules, runner, script, per_call, solves, errors)
     header = (f"# Benchmarks\n\nMedians of {args.runs} runs on {os.cpu_count()} cores, written by "
-              "`.venv/bin/python -m mems_accel.bench`.\n\n")
-    (paths.PAPER / "benchmarks.md").write_text(header + text)
+              "`.venv/bin/python -m mems_accel.pipeline.bench`.\n\n")
+    (paths.checkout() / paths.PAPER / "benchmarks.md").write_text(header + text)
     print(text)
     return 0
 

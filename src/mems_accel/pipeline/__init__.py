@@ -1,0 +1,1 @@
+"""The workflow: project paths, the step registry, config, notebook runner, results, report."""

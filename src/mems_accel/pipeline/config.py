@@ -1,0 +1,198 @@
+"""Load and validate the workflow configuration, naming where every bad value came from.
+
+The schema (``config/config.schema.json``) is the single statement of what each key means,
+its units, its bounds and its default.  A configuration is one or more YAML files laid over
+each other, then the ``--config`` values of the command line over those.  Errors name the key,
+the rule it breaks and its source (file and line, or the command line), so a bad value stops
+the workflow before any job runs.
+"""
+
+import json
+from pathlib import Path
+
+import jsonschema
+import yaml
+
+COMMAND_LINE = "the command line (--config)"
+
+
+class ConfigError(ValueError):
+    """A configuration that cannot be used; the message names the key and its source."""
+
+
+def load_schema(path):
+    return json.loads(Path(path).read_text())
+
+
+def read_yaml(path):
+    """Parse `path` as YAML (safe loader: values are data, never code); {} for an empty file."""
+    path = Path(path)
+    if not path.is_file():
+        raise ConfigError(f"config file {path} does not exist")
+    try:
+        data = yaml.safe_load(path.read_text())
+    except yaml.YAMLError as err:
+        raise ConfigError(f"{path} is not valid YAML: {err}") from None
+    return {} if data is None else data
+
+
+def key_lines(path):
+    """``{("section", "key", ...): line}`` for every mapping key in the YAML file `path`."""
+    lines = {}
+
+    def walk(node, prefix):
+        if isinstance(node, yaml.MappingNode):
+            for key, value in node.value:
+                lines[(*prefix, key.value)] = key.start_mark.line + 1
+                walk(value, (*prefix, key.value))
+
+    try:
+        walk(yaml.compose(Path(path).read_text()), ())
+    except yaml.YAMLError:
+        pass
+    return lines
+
+
+def merge(base, overrides):
+    """`base` with `overrides` laid over it, mapping by mapping (neither is changed)."""
+    merged = dict(base)
+    for key, value in overrides.items():
+        if isinstance(value, dict) and isinstance(merged.get(key), dict):
+            merged[key] = merge(merged[key], value)
+        else:
+            merged[key] = value
+    return merged
+
+
+def typed(value):
+    """Command-line values with every text leaf read as a YAML scalar: "-1" → -1, "[1, 4]" → [1, 4].
+
+    Snakemake hands ``--config`` values over as text (lists and nested mappings included); the
+    safe loader turns them into numbers, booleans or lists, never into code.
+    """
+    if isinstance(value, dict):
+        return {key: typed(v) for key, v in value.items()}
+    if isinstance(value, list):
+        return [typed(v) for v in value]
+    if isinstance(value, str):
+        try:
+            loaded = yaml.safe_load(value)
+        except yaml.YAMLError:
+            return value
+        return value if loaded is None else loaded
+    return value
+
+
+class Sources:
+    """Where each key of a merged configuration was last set: a file and line, or the command line."""
+
+    def __init__(self):
+        self._files = []  # (path, {key path: line}), in the order laid over each other
+        self._overrides = {}
+
+    def add_file(self, path, data):
+        self._files.append((Path(path), key_lines(path) if data else {}))
+
+    def add_overrides(self, overrides):
+        self._overrides = overrides
+
+    def describe(self, key_path):
+        """Where the value at `key_path` (a tuple of keys and indices) came from."""
+        keys = tuple(k for k in key_path if isinstance(k, str))
+        node = self._overrides
+        for depth, key in enumerate(keys):
+            if not isinstance(node, dict) or key not in node:
+                break
+            node = node[key]
+            if depth == len(keys) - 1 or not isinstance(node, dict):
+                return COMMAND_LINE
+        for path, lines in reversed(self._files):
+            for n in range(len(keys), 0, -1):
+                if keys[:n] in lines:
+                    return f"{path}, line {lines[keys[:n]]}"
+        return "the schema's default" if self._files else "the configuration"
+
+
+def load_layers(files, overrides, schema):
+    """Read `files` in order, lay the typed `overrides` over them, validate against `schema`."""
+    data, sources = {}, Sources()
+    for path in files:
+        layer = read_yaml(path)
+        if not isinstance(layer, dict):
+            raise ConfigError(f"{path}: the top level must be a mapping of sections, "
+                              f"got {type(layer).__name__}")
+        sources.add_file(path, layer)
+        data = merge(data, layer)
+    overrides = typed(dict(overrides))
+    sources.add_overrides(overrides)
+    return validate(merge(data, overrides), schema, sources)
+
+
+def _key(path):
+    parts = [f"[{p}]" if isinstance(p, int) else f".{p}" for p in path]
+    return "".join(parts).lstrip(".") or "<top level>"
+
+
+_BOUNDS = {"exclusiveMinimum": "> {}", "minimum": "≥ {}", "exclusiveMaximum": "< {}",
+           "maximum": "≤ {}", "minItems": "at least {} items", "maxItems": "at most {} items"}
+
+
+def _message(error):
+    """A short statement of the rule a value breaks, e.g. "must be > 0, got 0"."""
+    if error.validator in _BOUNDS:
+        return f"must be {_BOUNDS[error.validator].format(error.validator_value)}, got {error.instance!r}"
+    if error.validator == "type":
+        return f"must be of type {error.validator_value}, got {error.instance!r}"
+    if error.validator == "enum":
+        return f"must be one of {error.validator_value}, got {error.instance!r}"
+    if error.validator == "additionalProperties":
+        return error.message.replace("Additional properties are not allowed", "unknown key")
+    return error.message
+
+
+def _with_defaults(instance, schema):
+    """Fill missing keys from the schema's defaults, recursing into objects."""
+    if schema.get("type") != "object" or not isinstance(instance, dict):
+        return instance
+    filled = dict(instance)
+    for name, sub in schema.get("properties", {}).items():
+        if name not in filled and "default" in sub:
+            filled[name] = json.loads(json.dumps(sub["default"]))
+        if name in filled:
+            filled[name] = _with_defaults(filled[name], sub)
+    return filled
+
+
+def validate(data, schema, sources=None):
+    """Return `data` with defaults filled in, or raise ConfigError naming each bad key."""
+    sources = sources or Sources()
+    if not isinstance(data, dict):
+        raise ConfigError(f"the top level must be a mapping of sections, got {type(data).__name__}")
+    data = _with_defaults(data, schema)
+    validator = jsonschema.Draft202012Validator(schema)
+    errors = sorted(validator.iter_errors(data), key=lambda e: list(map(str, e.absolute_path)))
+    lines = [f"  `{_key(e.absolute_path)}` ({sources.describe(tuple(e.absolute_path))}): "
+             f"{_message(e)} (rule: {e.validator})" for e in errors]
+    if not errors:
+        lines = [f"  `{key}` ({sources.describe(tuple(key.split('.')))}): {message}"
+                 for key, message in _relations(data)]
+    if lines:
+        raise ConfigError("the configuration is invalid:\n" + "\n".join(lines))
+    return data
+
+
+def _relations(data):
+    """Rules between keys, which a JSON schema cannot state; yields (key, message)."""
+    for section in ("dual_axis", "sweep"):
+        part = data.get(section, {})
+        if part and not part["d"] < part["h"] / 2**0.5:
+            yield f"{section}.d", (f"{part['d']} must be below h/√2 = {part['h'] / 2**0.5:.4g}, "
+                                   "or the springs have no room (rest length h/√2 − d ≤ 0)")
+    sweep = data.get("sweep", {})
+    if sweep and not sweep["scan_min"] < sweep["scan_max"]:
+        yield "sweep.scan_min", f"{sweep['scan_min']} must be below sweep.scan_max = {sweep['scan_max']}"
+
+
+def load(path, schema):
+    """Read and validate the one configuration file at `path`."""
+    return load_layers([path], {}, schema)

@@ -1,0 +1,117 @@
+"""The package code a step runs, computed from the imports of its source.
+
+A step's code inputs are the closure of its notebook's (or module's) ``mems_accel`` imports:
+every module imported directly or through another, the ``__init__.py`` of each package on the
+way (Python runs them on import), and the data files a module opens beside itself
+(``Path(__file__).with_name("...")``).  Nothing is listed by hand, so a new import is a new
+dependency the moment it is written.
+"""
+
+import ast
+import functools
+import re
+from pathlib import Path
+
+PACKAGE = "mems_accel"
+# An import line in a Snakefile or rule file, which are not Python that `ast` can read.
+_SMK_IMPORT = re.compile(r"^\s*(?:from\s+(mems_accel[\w.]*)\s+import\s+([\w, ]+)|import\s+(mems_accel[\w.]*))",
+                         re.M)
+
+
+def module_file(src, name):
+    """The file of module `name` (dotted) under the source folder `src`, or None."""
+    base = Path(src).joinpath(*name.split("."))
+    for candidate in (base.with_suffix(".py"), base / "__init__.py"):
+        if candidate.is_file():
+            return candidate
+    return None
+
+
+def _imported_names(tree):
+    """Dotted names of the mems_accel modules (or module attributes) a syntax tree imports."""
+    for node in ast.walk(tree):
+        if isinstance(node, ast.Import):
+            yield from (a.name for a in node.names if a.name.split(".")[0] == PACKAGE)
+        elif isinstance(node, ast.ImportFrom) and node.level == 0 and node.module:
+            if node.module.split(".")[0] == PACKAGE:
+                yield node.module
+                yield from (f"{node.module}.{a.name}" for a in node.names)
+
+
+def _data_files(tree, path):
+    """Files a module names beside itself with ``Path(__file__).with_name("...")``."""
+    for node in ast.walk(tree):
+        if (isinstance(node, ast.Call) and isinstance(node.func, ast.Attribute)
+                and node.func.attr == "with_name" and node.args
+                and isinstance(node.args[0], ast.Constant) and isinstance(node.args[0].value, str)):
+            yield path.with_name(node.args[0].value)
+
+
+def _with_packages(src, name):
+    """`name` and every package above it: importing a.b.c runs a/__init__.py and a/b/__init__.py."""
+    parts = name.split(".")
+    return [".".join(parts[:i]) for i in range(1, len(parts) + 1)]
+
+
+def _direct(src, names):
+    """The files of the modules `names` refer to (attributes of a module count as the module)."""
+    files = set()
+    for name in names:
+        for prefix in _with_packages(src, name):
+            if (found := module_file(src, prefix)) is not None:
+                files.add(found)
+    return files
+
+
+@functools.lru_cache(maxsize=None)
+def _module_deps(path):
+    path = Path(path)
+    tree = ast.parse(path.read_text(), filename=str(path))
+    names = set(_imported_names(tree))
+    return frozenset(_direct(_src_of(path), names) | set(_data_files(tree, path)))
+
+
+def _src_of(path):
+    """The folder holding the ``mems_accel`` package that `path` belongs to."""
+    for parent in Path(path).parents:
+        if parent.name == PACKAGE:
+            return parent.parent
+    raise ValueError(f"{path} is not inside a {PACKAGE} package")
+
+
+def closure(files, src):
+    """Every package file that `files` (Python sources anywhere) import, directly or not.
+
+    Parameters
+    ----------
+    files : iterable of path-like
+        Notebooks, modules or rule files; ``.smk`` files and Snakefiles are scanned for import
+        lines, everything else is parsed as Python.
+    src : path-like
+        The folder that holds the ``mems_accel`` package (``src/`` of a checkout).
+
+    Returns
+    -------
+    list of Path
+        Sorted, absolute.
+    """
+    src = Path(src).resolve()
+    todo = set()
+    for f in map(Path, files):
+        text = f.read_text()
+        if f.suffix == ".smk" or f.name == "Snakefile":
+            names = {m[3] or m[1] for m in _SMK_IMPORT.finditer(text)}
+            names |= {f"{m[1]}.{n.strip()}" for m in _SMK_IMPORT.finditer(text) if m[1]
+                      for n in m[2].split(",")}
+            todo |= _direct(src, names)
+        else:
+            todo |= _direct(src, set(_imported_names(ast.parse(text, filename=str(f)))))
+    seen = set()
+    while todo:
+        path = todo.pop().resolve()
+        if path in seen:
+            continue
+        seen.add(path)
+        if path.suffix == ".py":
+            todo |= _module_deps(path) - seen
+    return sorted(seen)

@@ -1,0 +1,123 @@
+"""The notebook steps of the workflow: what each one reads, writes and takes from the config.
+
+One rule per step is made from this registry (``rules/notebooks.smk``), and a notebook opened
+by hand gets its paths from it too.  Paths are relative: inputs and outputs to the build
+folder, the notebook to the checkout.  Which package modules a step runs is not listed here:
+it is computed from the notebook's imports (:mod:`mems_accel.pipeline.deps`).
+"""
+
+from dataclasses import dataclass, field
+from pathlib import Path
+
+from mems_accel.pipeline.paths import FIGURES, NOTEBOOKS, RESULTS
+
+POINTS = "points"  # an input role filled by the config: one file per sweep grid point
+
+
+@dataclass(frozen=True)
+class Step:
+    """One notebook step: its config sections and its files by role."""
+
+    name: str
+    config: tuple  # top-level config sections the notebook reads
+    input: dict = field(default_factory=dict)
+    output: dict = field(default_factory=dict)
+
+    @property
+    def notebook(self):
+        """The notebook's source, relative to the checkout."""
+        return NOTEBOOKS / f"{self.name}.py"
+
+    @property
+    def executed(self):
+        return RESULTS / "notebooks" / f"{self.name}.ipynb"
+
+    @property
+    def html(self):
+        return RESULTS / "notebooks" / f"{self.name}.html"
+
+    def figures(self):
+        """The outputs that are figures (committed, and listed in the checksum manifest)."""
+        return {role: path for role, path in self.output.items() if path.parent == FIGURES}
+
+
+def _results(step, *files):
+    return {Path(f).stem: RESULTS / step / f for f in files}
+
+
+def _figures(*files):
+    return {Path(f).stem: FIGURES / f for f in files}
+
+
+_SA = "single_axis_derivation"
+_DA = "dual_axis_derivation"
+NUMERIC = RESULTS / _DA / "numeric.json"  # the generated dual-axis code
+
+STEPS = {
+    step.name: step
+    for step in [
+        Step(_SA, ("single_axis",),
+             output=_results(_SA, "equations.json", "numbers.json", "checks.json")),
+        Step("single_axis_sinusoidal", ("single_axis",),
+             output={**_results("single_axis_sinusoidal", "numbers.json", "errors.csv"),
+                     **_figures("phase_portraits_sinusoidal.png", "steady_state_amplitude.png")}),
+        Step("single_axis_polynomial", ("single_axis",),
+             output={**_results("single_axis_polynomial", "numbers.json", "equations.json"),
+                     **_figures("polynomial_forcing.png", "phase_portraits_polynomial.png")}),
+        Step("linearity", ("single_axis", "linearity"),
+             output={**_results("linearity", "numbers.json", "equations.json", "tables.json",
+                                "comparison.csv", "errata.json"),
+                     **_figures("linearity_errors.png", "gamma_max_map.png")}),
+        Step(_DA, ("dual_axis",),
+             output=_results(_DA, "equations.json", "numbers.json", "errata.json", "numeric.json")),
+        Step("dual_axis_simulation", ("dual_axis",),
+             input={"numeric": NUMERIC},
+             output={**_results("dual_axis_simulation", "numbers.json", "runs.csv"),
+                     **_figures("dual_axis_stationary.png", "dual_axis_revolving.png",
+                                "dual_axis_revolving_spinning_slow.png",
+                                "dual_axis_revolving_spinning_fast.png", "dual_axis_damped.png")}),
+        Step("dual_axis_animation", ("dual_axis",),
+             input={"numeric": NUMERIC},
+             output={**_results("dual_axis_animation", "numbers.json"),
+                     **_figures("dual_axis_snapshot.png", "dual_axis_animation.gif")}),
+        Step("realistic", ("realistic",),
+             output={**_results("realistic", "numbers.json", "tables.json"),
+                     **_figures("realistic_linear_range.png")}),
+        Step("errata", (),
+             input={"single_axis": RESULTS / _SA / "checks.json",
+                    "sinusoidal": RESULTS / "single_axis_sinusoidal" / "numbers.json",
+                    "dual_axis": RESULTS / _DA / "errata.json",
+                    "linearity": RESULTS / "linearity" / "errata.json",
+                    "comparison": RESULTS / "linearity" / "comparison.csv"},
+             output=_results("errata", "tables.json", "numbers.json", "errata.json")),
+        Step("workflow_graph", (),
+             input={"rulegraph": RESULTS / "workflow" / "rulegraph.dot"},
+             output=_figures("workflow_graph.png")),
+        Step("sweep", ("sweep",),
+             input={POINTS: RESULTS / "sweep" / "points"},
+             output={**_results("sweep", "numbers.json", "tables.json"),
+                     **_figures("dual_axis_gamma_max.png")}),
+        Step("schematics", ("dual_axis",),
+             output=_figures("single_axis_schematic.png", "dual_axis_schematic.png")),
+    ]
+}
+
+
+def figure_files():
+    """Every figure a step writes, relative to the build folder, sorted."""
+    return sorted(path for step in STEPS.values() for path in step.figures().values())
+
+
+def inputs_of(step, config):
+    """The step's input files by role; the sweep's points come from the config's grid."""
+    from mems_accel.pipeline.paths import sweep_grid, sweep_point
+
+    files = dict(step.input)
+    if POINTS in files:
+        files[POINTS] = [sweep_point(k, c) for k, c in sweep_grid(config["sweep"])]
+    return files
+
+
+def params_of(step, config):
+    """The config sections the step reads."""
+    return {section: config[section] for section in step.config}

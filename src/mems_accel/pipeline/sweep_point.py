@@ -1,0 +1,35 @@
+"""One grid point of the dual-axis sweep, as a workflow job.
+
+Command line (what the sweep rule calls)::
+
+    python -m mems_accel.pipeline.sweep_point --k K --c C --spec JSON --numeric FILE --out FILE
+"""
+
+import argparse
+import json
+import sys
+
+from mems_accel import sweep
+from mems_accel.pipeline import codegen
+from mems_accel.pipeline.results import write_json
+
+
+def main(argv=None):
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--k", type=float, required=True, help="spring constant [N/m]")
+    parser.add_argument("--c", type=float, required=True, help="damping constant [N s/m]")
+    parser.add_argument("--spec", required=True, help="the sweep section of the config, as JSON")
+    parser.add_argument("--numeric", required=True, help="the generated dual-axis code")
+    parser.add_argument("--out", required=True, help="where to write the point's result")
+    args = parser.parse_args(argv)
+    codegen.load_dual_axis(args.numeric, required=True)
+    print(f"sweep point k={args.k:g} N/m, c={args.c:g} N s/m ...", file=sys.stderr, flush=True)
+    result = sweep.run_point(args.k, args.c, json.loads(args.spec))
+    write_json(args.out, result)
+    print(f"  gamma_max = {result['gamma_max_dual']} rad/s after {result['solves']} solves",
+          file=sys.stderr)
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
