@@ -10,6 +10,7 @@
 
 # %% tags=["parameters"]
 # Defaults for working by hand; under the workflow an injected cell takes this one's place.
+from mems_accel.derivation import presentation
 from mems_accel.pipeline.notebook import defaults
 
 workflow = False  # the workflow's injected cell sets True
@@ -31,7 +32,7 @@ start = time.perf_counter()
 derivation = da.derive()
 numeric = da.generate_numeric()
 derive_seconds = time.perf_counter() - start
-equations = da.report_equations()
+equations = presentation.dual_axis()
 for key in ("r_cm", "alpha", "beta", "psi", "kinetic", "potential", "dissipation",
             "eom_1", "eom_2", "eom_3", "mass_matrix"):
     display(Math(equations[key]))

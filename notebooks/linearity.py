@@ -11,6 +11,7 @@
 
 # %% tags=["parameters"]
 # Defaults for working by hand; under the workflow an injected cell takes this one's place.
+from mems_accel.derivation import presentation
 from mems_accel.pipeline.notebook import defaults
 
 workflow = False  # the workflow's injected cell sets True
@@ -34,7 +35,7 @@ seed_lam = sa["lam"]
 # ## The series, symbolically
 
 # %%
-equations = derivation.latex()
+equations = presentation.linearity()
 symbolic = derivation.checks()
 for name, ok in symbolic.items():
     print(f"{'ok  ' if ok else 'FAIL'} {name}")
@@ -168,3 +169,14 @@ write_json(outputs["numbers"], {
     "slope_large_zeta": fixed(findings["slope_at_largest_zeta"], 3),
     "butterworth": fixed(linearity.BUTTERWORTH_ZETA, 4),
 })
+
+# %% [markdown]
+# ## Explore by hand
+# Move the sliders to see how the natural frequency, the damping ratio and the band move the
+# end of the linear range.  The workflow skips this cell: it draws nothing the report uses.
+
+# %%
+if not workflow:
+    from mems_accel.figures import explorer
+
+    explorer.explore()

@@ -9,6 +9,7 @@
 
 # %% tags=["parameters"]
 # Defaults for working by hand; under the workflow an injected cell takes this one's place.
+from mems_accel.derivation import presentation
 from mems_accel.pipeline.notebook import defaults
 
 workflow = False  # the workflow's injected cell sets True
@@ -22,7 +23,7 @@ from mems_accel.derivation import single_axis as sa
 from mems_accel.pipeline.results import write_json
 
 d = sa.derive()
-equations = sa.report_equations()
+equations = presentation.single_axis()
 
 # %% [markdown]
 # ## Energies and the equation of motion

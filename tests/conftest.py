@@ -5,7 +5,8 @@
 * ``full_build``: a clean copy of the project built offline with the real configuration;
   its figures and PDF must match the committed checksum manifest byte for byte.
 
-Both are built once per test session, and only by the tests that ask for them (marked slow).
+Each is built once per session, only when a collected test asks for it, in the background
+from the moment the tests are collected; the tests that need no build run first.
 """
 
 import os
@@ -15,6 +16,7 @@ import signal
 import struct
 import subprocess
 import sys
+import threading
 import time
 import zlib
 from dataclasses import dataclass
@@ -45,10 +47,14 @@ def workflow(folder, *args, snakefile=ROOT / "Snakefile", config=TINY, env=None,
 
 
 def scheduled(proc):
-    """The rules a (dry) run schedules, from its job table; empty when there is nothing to do."""
-    if "Job stats:" not in proc.stdout:
+    """The rules a (dry) run schedules, from its job table; empty when there is nothing to do.
+
+    `proc` is a finished process or the text it printed.
+    """
+    out = proc if isinstance(proc, str) else proc.stdout
+    if "Job stats:" not in out:
         return set()
-    table = proc.stdout.split("Job stats:")[1].split("total")[0]
+    table = out.split("Job stats:")[1].split("total")[0]
     return {line.split()[0] for line in table.splitlines()
             if line.strip() and not line.startswith(("job", "-"))}
 
@@ -123,9 +129,6 @@ class Build:
         return self.proc.stdout + self.proc.stderr
 
 
-_BUILDS = {}
-
-
 _NOT_STATE = {".git", ".venv", "__pycache__", ".pytest_cache"}
 
 
@@ -140,25 +143,85 @@ def checkout_state(root=ROOT):
     return state
 
 
-def _once(key, make):
-    if key not in _BUILDS:
-        _BUILDS[key] = make()
-    build = _BUILDS[key]
+_BUILDS = {}  # key -> thread building it, then its Build
+BUILD_FIXTURES = ("tiny_build", "full_build")
+
+
+def _tiny(base):
+    """The tiny configuration built into a folder of its own with this checkout's Snakefile."""
+    folder = base / "tiny"
+    folder.mkdir()
+    before = checkout_state()
+    start = time.monotonic()
+    proc = workflow(folder)
+    return Build(folder, proc, "none", time.monotonic() - start, before, checkout_state())
+
+
+def _full(base):
+    """A clean copy of the project built offline with the real configuration, in place.
+
+    The first build is killed halfway (SIGKILL to its whole process group); the README's build
+    command then finishes it, so the bytes compared with the manifest are those of a resumed
+    build.  ``build.kill`` tells what the kill left behind.
+    """
+    root = manifest.project_copy(base / "rebuilt" / "project", ROOT)
+    cmd, env, isolation = offline([*SNAKEMAKE, "--cores", "all"], manifest.env_for(root))
+    start = time.monotonic()
+    killed = kill_midway(cmd, root, env)
+    proc = run(cmd, root, env, timeout=900)
+    build = Build(root, proc, isolation, time.monotonic() - start)
+    build.kill = killed
+    return build
+
+
+_MAKERS = {"tiny_build": _tiny, "full_build": _full}
+
+
+class _Background(threading.Thread):
+    """A shared build started as soon as the tests are collected, while other tests run."""
+
+    def __init__(self, make, base):
+        super().__init__(daemon=True)
+        self.make, self.base, self.build, self.error = make, base, None, None
+
+    def run(self):
+        try:
+            self.build = self.make(self.base)
+        except BaseException as err:  # reported by the fixture that waits for it
+            self.error = err
+
+
+def pytest_collection_modifyitems(session, config, items):
+    """Run the tests that need no shared build first, and start the builds that are needed."""
+    def needs(item):
+        return [f for f in BUILD_FIXTURES if f in getattr(item, "fixturenames", ())]
+
+    items.sort(key=lambda item: bool(needs(item)))  # stable: file order within each group
+    base = config._tmp_path_factory.mktemp("shared-builds")
+    for name in sorted({f for item in items for f in needs(item)}):
+        _BUILDS[name] = _Background(_MAKERS[name], base / name)
+        _BUILDS[name].base.mkdir()
+        _BUILDS[name].start()
+
+
+def _shared(name):
+    thread = _BUILDS[name]
+    thread.join()
+    if thread.error is not None:
+        raise thread.error
+    build = thread.build
     assert build.proc.returncode == 0, f"the build in {build.root} failed:\n{build.output[-4000:]}"
     return build
 
 
 @pytest.fixture(scope="session")
-def tiny_build(tmp_path_factory):
-    """The tiny configuration built into a folder of its own with this checkout's Snakefile."""
-    def make():
-        folder = tmp_path_factory.mktemp("tiny")
-        before = checkout_state()
-        start = time.monotonic()
-        proc = workflow(folder)
-        return Build(folder, proc, "none", time.monotonic() - start, before, checkout_state())
+def tiny_build():
+    return _shared("tiny_build")
 
-    return _once("tiny", make)
+
+@pytest.fixture(scope="session")
+def full_build():
+    return _shared("full_build")
 
 
 @dataclass
@@ -211,27 +274,6 @@ def kill_midway(cmd, root, env):
             pass
     return Kill(alive, list((Path(root) / ".snakemake" / "incomplete").glob("*")),
                 (Path(root) / paths.REPORT_PDF).exists(), log_path.read_text())
-
-
-@pytest.fixture(scope="session")
-def full_build(tmp_path_factory):
-    """A clean copy of the project built offline with the real configuration, in place.
-
-    The first build is killed halfway (SIGKILL to its whole process group); the README's build
-    command then finishes it, so the bytes compared with the manifest are those of a resumed
-    build.  ``build.kill`` tells what the kill left behind.
-    """
-    def make():
-        root = manifest.project_copy(tmp_path_factory.mktemp("rebuilt") / "project")
-        cmd, env, isolation = offline([*SNAKEMAKE, "--cores", "all"], manifest.env_for(root))
-        start = time.monotonic()
-        killed = kill_midway(cmd, root, env)
-        proc = run(cmd, root, env, timeout=900)
-        build = Build(root, proc, isolation, time.monotonic() - start)
-        build.kill = killed
-        return build
-
-    return _once("full", make)
 
 
 def png_chunks(path):

@@ -42,7 +42,7 @@ def test_killed_build_is_finished_by_the_build_command(full_build):
 
 @pytest.mark.slow
 def test_failing_notebook_names_the_cell_and_leaves_no_output(tmp_path):
-    root = manifest.project_copy(tmp_path / "project")
+    root = manifest.project_copy(tmp_path / "project", ROOT)
     name = "schematics"  # a step with no inputs: nothing else has to run first
     step = STEPS[name]
     source = root / step.notebook

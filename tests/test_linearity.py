@@ -266,6 +266,6 @@ def test_latex_strings():
     assert set(tex) == {"relative_error", "linearity_condition", "relative_error_series",
                         "truncated_condition", "gamma_max_series", "gamma_max_small_damping"}
     assert tex["gamma_max_series"] == (
-        r"\gamma_{max} = \omega_{0}^{2} \sqrt{\frac{E}{\omega_{0}^{2} - 2 \lambda^{2}}}")
+        r"\gamma_\mathrm{max} = \omega_{0}^{2} \sqrt{\frac{E}{\omega_{0}^{2} - 2 \lambda^{2}}}")
     assert r"\left|" in tex["linearity_condition"] and "O\\left(\\gamma^{6}\\right)" in (
         tex["relative_error_series"])

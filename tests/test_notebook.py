@@ -28,6 +28,12 @@ raise ValueError("broken on purpose")
 '''
 
 
+@pytest.fixture(autouse=True)
+def in_tmp(tmp_path, monkeypatch):
+    """Run in a scratch folder: a failed run keeps its notebook under logs/ of the folder."""
+    monkeypatch.chdir(tmp_path)
+
+
 def test_injected_parameters_override_the_defaults(tmp_path):
     source = tmp_path / "good.py"
     source.write_text(GOOD)
@@ -87,7 +93,7 @@ def test_every_notebook_has_a_parameters_cell_and_reads_paths_from_the_workflow(
 
 
 def test_a_hand_run_writes_into_scratch_not_into_the_build(tmp_path, monkeypatch):
-    copy = manifest.project_copy(tmp_path / "project")
+    copy = manifest.project_copy(tmp_path / "project", ROOT)
     monkeypatch.chdir(copy / "notebooks")  # where JupyterLab starts a notebook's kernel
     monkeypatch.delenv(paths.ROOT_VARIABLE, raising=False)
     params, inputs, outputs = notebook.defaults("single_axis_sinusoidal")
@@ -102,7 +108,7 @@ def test_a_hand_run_writes_into_scratch_not_into_the_build(tmp_path, monkeypatch
 
 
 def test_a_notebook_runs_as_a_plain_script_by_hand(tmp_path):
-    copy = manifest.project_copy(tmp_path / "project")
+    copy = manifest.project_copy(tmp_path / "project", ROOT)
     proc = run([sys.executable, str(copy / "notebooks" / "schematics.py")], copy / "notebooks",
                {**manifest.env_for(copy), "PYTHONPATH": str(copy / "src"), "MPLBACKEND": "Agg"})
     assert proc.returncode == 0, proc.stderr[-2000:]

@@ -69,13 +69,6 @@ def test_symbolic_amplitude_matches_numeric_module():
         assert numeric.amplitude(w, lam, g, F) == pytest.approx(A(w, lam, g, F), rel=1e-13)
 
 
-def test_equations_for_the_report_are_latex_strings():
-    eqs = sa.report_equations()
-    assert {"eom", "amplitude", "resonance", "q_h_underdamped"} <= set(eqs)
-    assert all(isinstance(v, str) and v for v in eqs.values())
-    assert r"\lambda" in eqs["eom"] and "=" in eqs["eom"]
-
-
 def test_errata_name_checks_that_run(checks):
     for erratum in sa.seed_errata():
         assert checks[erratum["check"]]["passed"], erratum["id"]

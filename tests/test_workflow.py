@@ -168,7 +168,7 @@ def _downstream(rules, dot):
 def test_editing_each_package_file_reruns_exactly_the_steps_that_import_it(tiny_build, tmp_path):
     """Each file of the package, edited in turn, reruns the steps that import it and what uses
     their results, nothing else."""
-    checkout = manifest.project_copy(tmp_path / "checkout")
+    checkout = manifest.project_copy(tmp_path / "checkout", ROOT)
     build = tmp_path / "build"
     shutil.copytree(tiny_build.root, build, symlinks=True)
     snakemake = ForkedSnakemake(build)
@@ -190,6 +190,6 @@ def test_editing_each_package_file_reruns_exactly_the_steps_that_import_it(tiny_
             os.utime(copy, ns=(stat.st_atime_ns, stat.st_mtime_ns))
         assert code == 0, out[-3000:]
         want = _downstream(_expected_steps(module), dot)
-        if (got := scheduled(type("P", (), {"stdout": out})) - {"all"}) != want - {"all"}:
-            wrong[module.relative_to(ROOT).as_posix()] = {"expected": sorted(want), "got": sorted(got)}
+        if (got := scheduled(out) - {"all"}) != want - {"all"}:
+            wrong[module.relative_to(ROOT).as_posix()] = {"want": sorted(want), "got": sorted(got)}
     assert not wrong, wrong

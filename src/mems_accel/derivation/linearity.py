@@ -260,7 +260,7 @@ def latex():
         ``relative_error``, ``linearity_condition``, ``relative_error_series``,
         ``truncated_condition``, ``gamma_max_series`` and ``gamma_max_small_damping``.
     """
-    g_max = sm.Symbol(r"\gamma_{max}")
+    g_max = sm.Symbol(r"\gamma_\mathrm{max}")
     r_1 = sm.Add(sm.Symbol("r"), -1, evaluate=False)
     coef = series_coefficients()
     series = sm.Add(coef[2] * gamma**2, coef[4] * gamma**4, sm.O(gamma**ORDER), evaluate=False)
@@ -273,5 +273,7 @@ def latex():
         "relative_error_series": _latex(r_1, "none") + " = " + _latex(series),
         "truncated_condition": _latex(sm.Le(truncated_error(), E)),
         "gamma_max_series": _latex(sm.Eq(g_max, _gamma_max_series_display(), evaluate=False)),
-        "gamma_max_small_damping": _latex(sm.Eq(g_max, gamma_max_small_damping())),
+        "gamma_max_small_damping": _latex(
+            sm.Eq(g_max, sm.Mul(omega0, sm.sqrt(E), evaluate=False), evaluate=False), "none"
+        ),
     }

@@ -262,52 +262,6 @@ def dotted(expr):
     return expr
 
 
-def _eq(lhs, rhs):
-    return sm.latex(dotted(lhs)) + " = " + sm.latex(dotted(rhs))
-
-
-def _generic_el():
-    """Eq (1): the Euler–Lagrange equation with a dissipation function, for coordinate qᵢ."""
-    qi, qdi, qdk = sm.symbols(r"q_i \dot{q}_i \dot{q}_k")
-    Lf, Rf = sm.Function(r"\mathcal{L}")(qi, qdi), sm.Function(r"\mathcal{F}")(qdi, qdk)
-    dL_dqd = sm.latex(sm.Derivative(Lf, qdi))
-    return (rf"\frac{{d}}{{dt}}\left({dL_dqd}\right) = " + sm.latex(sm.Derivative(Lf, qi))
-            + " - " + sm.latex(sm.Derivative(Rf, qdi)))
-
-
-def report_equations():
-    """LaTeX of every single-axis equation the report prints, keyed by name."""
-    d = derive()
-    fdd = f.diff(t, 2)
-    A_sym, phi = sm.Function("A")(omega0, lam, gamma), sm.Symbol(r"\phi")
-    eqs = {
-        "euler_lagrange": _generic_el(),
-        "kinetic": _eq(sm.Symbol("T"), sm.expand(d.T)),
-        "potential": _eq(sm.Symbol("U"), d.U),
-        "lagrangian": _eq(sm.Symbol(r"\mathcal{L}"), sm.expand(d.L)),
-        "dissipation": _eq(sm.Symbol(r"\mathcal{F}"), d.R),
-        "eom_kc": _eq(sm.expand(d.eom), 0),
-        "eom": _eq(sm.expand(d.eom_normal - fdd), -fdd),
-        "steady_state": sm.latex(sm.Symbol("q_{1p}")) + " = "
-        + sm.latex(A_sym) + sm.latex(sm.sin(sm.Add(gamma * t, -phi, evaluate=False), evaluate=False), order="none") + " = " + sm.latex(d.q_p),
-        "amplitude": _eq(A_sym, d.amplitude),
-        "phase": _eq(phi, sm.Function("arg")(d.phase_arg)),
-        "dA_dgamma": sm.latex(sm.Derivative(A_sym, gamma)) + " = " + sm.latex(d.dA_dgamma),
-        "resonance": sm.latex(sm.Symbol(r"\gamma_{2,3}")) + r" = \mp " + sm.latex(d.resonance),
-        "limit_gamma": sm.latex(sm.Limit(A_sym, gamma, sm.oo)) + " = "
-        + sm.latex(sm.limit(d.amplitude, gamma, sm.oo)),
-        "limit_omega0": sm.latex(sm.Limit(A_sym * omega0**2 / gamma**2, omega0, sm.oo)) + " = "
-        + sm.latex(sm.limit(d.amplitude * omega0**2 / gamma**2, omega0, sm.oo)),
-        "approximation": sm.latex(sm.Symbol("q_{1p}")) + r" \approx "
-        + sm.latex(sm.limit(d.q_p * omega0**2, omega0, sm.oo) / omega0**2),
-    }
-    for regime, q_h in d.q_h.items():
-        eqs[f"q_h_{regime}"] = _eq(sm.Symbol("q_{1h}"), q_h)
-        consts = d.constants[regime]
-        eqs[f"constants_{regime}"] = r",\qquad ".join(_eq(s, consts[s]) for s in (C1, C2))
-    return eqs
-
-
 def seed_errata():
     """The seed's single-axis misprints, each tied to a check of :func:`checks` by name."""
     s = seed_forms()

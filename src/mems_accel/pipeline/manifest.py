@@ -90,19 +90,21 @@ def outputs_to_rebuild():
     return {*expected_files(), paths.REPORT_HTML.as_posix()}
 
 
-def project_copy(dest):
-    """Copy the project's sources (tracked and new, unignored files) to `dest`, without built outputs.
+def project_copy(dest, source=None):
+    """Copy a checkout's sources (tracked and new, unignored files) to `dest`, without outputs.
 
-    The committed figures and report are left out so the build has to make them again
-    (Snakemake skips a job whose outputs exist, even if the intermediate results are gone).
+    `source` is the checkout (default: the one holding the working directory).  The committed
+    figures and report are left out so the build has to make them again (Snakemake skips a
+    job whose outputs exist, even if the intermediate results are gone).
     """
+    source = _root() if source is None else Path(source)
     listed = subprocess.run(["git", "ls-files", "-z", "--cached", "--others", "--exclude-standard"],
-                            cwd=_root(), capture_output=True, check=True).stdout.decode()
+                            cwd=source, capture_output=True, check=True).stdout.decode()
     skip = outputs_to_rebuild()
     figures = paths.FIGURES.as_posix()
     dest = Path(dest)
     for name in filter(None, listed.split("\0")):
-        src = _root() / name
+        src = source / name
         in_figures = Path(name).parent.as_posix() == figures
         if name in skip or (in_figures and Path(name).name != paths.MANIFEST.name):
             continue

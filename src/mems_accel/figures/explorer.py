@@ -1,0 +1,67 @@
+"""An interactive explorer of the single-axis linear range, for notebooks run by hand.
+
+:func:`draw` is an ordinary figure function (tested like any other); :func:`explore` wires
+it to sliders for ω₀, ζ and E with ipywidgets, so that moving one redraws the curves.
+"""
+
+import numpy as np
+
+from mems_accel import linearity, single_axis
+from mems_accel.figures import style
+
+
+def draw(omega0=1.0, zeta=0.3, E=0.05, span=3.0, n=800):
+    """Amplitude ratio and reading error against γ/ω₀, with the exact γ_max marked.
+
+    Parameters
+    ----------
+    omega0 : float
+        Natural frequency ω₀ [rad/s].
+    zeta : float
+        Damping ratio ζ = λ/ω₀ [1].
+    E : float
+        Linearity band, 0 < E < 1 [1].
+    span : float
+        The curves span γ/ω₀ ∈ (0, span].
+
+    Returns
+    -------
+    fig : matplotlib Figure
+    gamma_max : float
+        The exact end of the linear range [rad/s].
+    """
+    lam = zeta * omega0
+    x = np.linspace(span / n, span, n)
+    gamma = x * omega0
+    g_max = float(linearity.gamma_max_exact(omega0, lam, E))
+    fig, (top, bottom) = style.figure(2, 1, figsize=(6.0, 4.6), sharex=True)
+    top.semilogy(x, single_axis.amplitude(omega0, lam, gamma) / 1.0, color="C0")
+    top.set_ylabel(r"$A/F$ [1]")
+    bottom.plot(x, linearity.response_ratio(gamma, omega0, lam) - 1, color="C0")
+    bottom.axhspan(-E, E, color="0.85", zorder=0, label=rf"$\pm E$, $E = {E:g}$")
+    bottom.set_ylim(-3 * E, 3 * E)
+    bottom.set_ylabel(r"$A\omega_0^2/(\gamma^2 F) - 1$ [1]")
+    bottom.set_xlabel(r"$\gamma/\omega_0$ [1]")
+    for ax in (top, bottom):
+        ax.axvline(g_max / omega0, color="C3", lw=0.9, ls="--")
+    bottom.legend(loc="upper left", fontsize=7)
+    top.set_title(rf"$\zeta = {zeta:.3g}$: $\gamma_\mathrm{{max}}/\omega_0 = {g_max / omega0:.3f}$")
+    fig.tight_layout()
+    return fig, g_max
+
+
+def explore():
+    """Sliders for ω₀, ζ and E that redraw :func:`draw` (needs ipywidgets and a notebook)."""
+    import ipywidgets as widgets
+    import matplotlib.pyplot as plt
+
+    def show(omega0, zeta, E):
+        fig, _ = draw(omega0, zeta, E)
+        plt.show(fig)
+
+    return widgets.interact(
+        show,
+        omega0=widgets.FloatLogSlider(value=1.0, base=10, min=-1, max=3, description="ω₀ [rad/s]"),
+        zeta=widgets.FloatSlider(value=0.3, min=0.01, max=1.5, step=0.01, description="ζ"),
+        E=widgets.FloatSlider(value=0.05, min=0.005, max=0.3, step=0.005, description="E"),
+    )

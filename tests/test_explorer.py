@@ -1,0 +1,22 @@
+"""The interactive explorer draws what the exact linear range says, and stays out of builds."""
+
+import numpy as np
+import pytest
+
+from conftest import ROOT
+from mems_accel import linearity
+from mems_accel.figures import explorer
+
+
+@pytest.mark.parametrize("zeta,E", [(0.1, 0.05), (0.6, 0.01), (1.2, 0.1)])
+def test_the_marked_end_of_the_range_is_where_the_error_leaves_the_band(zeta, E):
+    fig, g_max = explorer.draw(omega0=2.0, zeta=zeta, E=E)
+    marked = fig.axes[1].lines[-1].get_xdata()[0]
+    assert marked == pytest.approx(g_max / 2.0)
+    r = linearity.response_ratio(np.array([0.999, 1.001]) * g_max, 2.0, zeta * 2.0) - 1
+    assert abs(r[0]) <= E < abs(r[1])  # inside just below, outside just above
+
+
+def test_the_notebook_runs_the_explorer_only_by_hand():
+    text = (ROOT / "notebooks" / "linearity.py").read_text()
+    assert "if not workflow:\n    from mems_accel.figures import explorer" in text
