@@ -3,7 +3,9 @@
 #
 # In place of the source report's "recipe" (its figure 4): the rule graph Snakemake reports
 # for this workflow, drawn without Graphviz.  An arrow runs from a step to a step that uses
-# its outputs.
+# its outputs.  The drawing is layered: a step stands in the column of its longest chain of
+# inputs, and an edge that skips columns passes each one in a lane of its own, never
+# through a box.
 
 # %% tags=["parameters"]
 # Defaults for working by hand; under the workflow an injected cell takes this one's place.
@@ -19,7 +21,9 @@ from mems_accel.figures import dag, style
 
 nodes, edges = dag.parse(Path(inputs["rulegraph"]).read_text())
 print(f"{len(nodes)} rules, {len(edges)} dependencies")
-fig, ax = style.figure(figsize=(7.2, 3.6))
-dag.draw(ax, nodes, edges, labels={name: name.replace("_", " ") for name in nodes.values()})
-fig.tight_layout()
+# The layout is in inches: the figure is cut to it, so the boxes' text is true 7 pt.
+x0, x1, y0, y1 = dag.layout(nodes, edges).extent()
+fig, ax = style.figure(figsize=(x1 - x0 + 0.1, y1 - y0 + 0.1))
+fig.subplots_adjust(0, 0, 1, 1)
+dag.draw(ax, nodes, edges)
 style.savefig(fig, outputs["workflow_graph"])
