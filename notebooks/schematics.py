@@ -5,7 +5,8 @@
 # derivation's own geometry: the spring runs from the packaging's left wall to the proof
 # mass, so its length is $\ell = q_1 + h/2$ and its rest length $h/2$.  Then the dual-axis
 # model (source figure 5), drawn from the vertex positions of the dual-axis model at an
-# illustrative displaced state.
+# illustrative displaced state, the packaging moved away from the origin so that its centre
+# $(f, g)$ and the proof mass's centre $(f + q_1, g + q_2)$ are told apart.
 
 # %% tags=["parameters"]
 # Defaults for working by hand; under the workflow an injected cell takes this one's place.
@@ -30,16 +31,12 @@ print(geometry)
 style.savefig(fig, outputs["single_axis_schematic"])
 
 # %%
-alpha, beta = dual_axis.vertices_at(q_shown, h=p["h"], d=p["d"])
-fig, ax = style.figure(figsize=(3.6, 3.6))
-schematics.draw_dual_axis(ax, alpha, beta, centre=(0.0, 0.0))
-centre = alpha.mean(axis=1)
-ax.plot(*centre, "o", color="C0", ms=3)
-for j in range(4):
-    ax.annotate(rf"$\alpha_{j + 1}$", alpha[:, j], textcoords="offset points", xytext=(3, 3), fontsize=8)
-    ax.annotate(rf"$\beta_{j + 1}$", beta[:, j], textcoords="offset points", xytext=(3, 3), fontsize=8)
-ax.annotate(r"$(q_1, q_2)$", centre, textcoords="offset points", xytext=(-8, -14), fontsize=8)
-ax.annotate(r"$(f, g)$", (0, 0), textcoords="offset points", xytext=(-24, -12), fontsize=8)
-ax.set_aspect("equal")
-ax.axis("off")
+# The packaging displaced from the origin, so that its centre (f, g) and the proof mass's
+# centre (f + q₁, g + q₂) are told apart.
+fg = np.array([0.45, 0.3]) * p["h"]
+alpha, beta = dual_axis.vertices_at(q_shown, packaging=(*fg, 0.0), h=p["h"], d=p["d"])
+fig, ax = style.figure(figsize=(3.4, 3.3))
+fig.subplots_adjust(0, 0, 1, 1)
+schematics.draw_dual_axis(ax, alpha, beta, centre=fg)
+schematics.annotate_dual_axis(ax, alpha, beta, packaging_centre=fg)
 style.savefig(fig, outputs["dual_axis_schematic"])

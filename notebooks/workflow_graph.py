@@ -23,7 +23,7 @@ nodes, edges = dag.parse(Path(inputs["rulegraph"]).read_text())
 print(f"{len(nodes)} rules, {len(edges)} dependencies")
 # The layout is in inches: the figure is cut to it, so the boxes' text is true 7 pt.
 x0, x1, y0, y1 = dag.layout(nodes, edges).extent()
-fig, ax = style.figure(figsize=(x1 - x0 + 0.1, y1 - y0 + 0.1))
+fig, ax = style.figure(figsize=(x1 - x0 + 2 * dag.MARGIN, y1 - y0 + 2 * dag.MARGIN))
 fig.subplots_adjust(0, 0, 1, 1)
 dag.draw(ax, nodes, edges)
 style.savefig(fig, outputs["workflow_graph"])

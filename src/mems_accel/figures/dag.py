@@ -23,6 +23,7 @@ BOX = (0.92, 0.34)  # width, height of a rule's box [in]
 COLUMN_GAP = 0.5  # free space between columns, where edges change rows [in]
 ROW_GAP = 0.12  # least space between two boxes of a column [in]
 SLOT = 0.07  # height of a passing edge's slot in a column [in]
+MARGIN = 0.08  # free space around the drawing [in]
 
 
 def parse(dot):
@@ -63,7 +64,7 @@ class Layout:
     paths: dict
 
     def extent(self):
-        """(x_min, x_max, y_min, y_max) of the drawing, boxes included."""
+        """(x_min, x_max, y_min, y_max) of the drawing, boxes included, margin not [in]."""
         xy = np.array(list(self.centre.values()))
         half = np.array(self.box) / 2
         return (xy[:, 0].min() - half[0], xy[:, 0].max() + half[0],
@@ -173,8 +174,8 @@ def draw(ax, nodes, edges, labels=None):
         ax.text(x, y, labels.get(nodes[node], label(nodes[node])), ha="center", va="center",
                 fontsize=7, zorder=3, linespacing=1.1)
     x0, x1, y0, y1 = drawn.extent()
-    ax.set_xlim(x0 - 0.05, x1 + 0.05)
-    ax.set_ylim(y0 - 0.05, y1 + 0.05)
+    ax.set_xlim(x0 - MARGIN, x1 + MARGIN)
+    ax.set_ylim(y0 - MARGIN, y1 + MARGIN)
     ax.set_aspect("equal")
     ax.axis("off")
     return drawn

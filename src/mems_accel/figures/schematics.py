@@ -1,9 +1,7 @@
-"""Model drawings made from the model's own geometry (in place of the seed's sketches)."""
+"""Model drawings made from the model's own geometry (in place of the source report's sketches)."""
 
 import numpy as np
 from matplotlib.patches import Circle, Polygon, Rectangle
-
-
 
 def zigzag(x0, x1, y, turns=6, amplitude=0.06):
     """Points of a spring drawn from (x0, y) to (x1, y)."""
@@ -47,8 +45,6 @@ def draw_single_axis(ax, h=1.0, f=0.0, q1=0.15):
 def _dimension(ax, x0, x1, y, label):
     ax.annotate("", (x1, y), (x0, y), arrowprops={"arrowstyle": "<->", "color": "0.2", "lw": 0.8})
     ax.annotate(label, (0.5 * (x0 + x1), y + 0.04), ha="center", fontsize=9)
-
-
 
 
 def spring_path(a, b, turns=5, amplitude=0.025):
@@ -97,3 +93,38 @@ class DualAxisDrawing:
 def draw_dual_axis(ax, alpha, beta, centre=None, broken=False):
     """Draw the dual-axis model once; see :class:`DualAxisDrawing`."""
     return DualAxisDrawing(ax, alpha, beta, centre, broken)
+
+
+def annotate_dual_axis(ax, alpha, beta, packaging_centre):
+    """Name the vertices, both centres and the inertial axes of a dual-axis drawing.
+
+    `alpha`, `beta` (shape (2, 4), [m]) as for :class:`DualAxisDrawing`; the packaging's
+    centre is (f, g) and the proof mass's centre, the mean of the α_j, is (f + q₁, g + q₂):
+    q₁, q₂ are measured from the packaging's centre, not from the origin O.
+    """
+    fg = np.asarray(packaging_centre, float)
+    centre = alpha.mean(axis=1)
+    for j in range(4):
+        for name, points in (("alpha", alpha), ("beta", beta)):
+            ax.annotate(rf"$\{name}_{j + 1}$", points[:, j], textcoords="offset points",
+                        xytext=(3, 3), fontsize=8)
+    ax.plot(*centre, "o", color="C0", ms=3, zorder=4)
+    ax.annotate("", centre, fg, arrowprops={"arrowstyle": "->", "color": "C0", "lw": 0.9})
+    label_box = {"boxstyle": "round,pad=0.15", "facecolor": "white", "edgecolor": "none",
+                 "alpha": 0.8}
+    ax.annotate(r"$(f + q_1,\ g + q_2)$", centre, textcoords="offset points", xytext=(-34, 8),
+                fontsize=8, color="C0", bbox=label_box)
+    ax.annotate(r"$(f, g)$", fg, textcoords="offset points", xytext=(-32, 4), fontsize=8,
+                bbox=label_box)
+    size = np.ptp(beta, axis=1).max()
+    origin = beta.min(axis=1) - size * np.array([0.45, 0.3])  # O below, left of the packaging
+    for tip, name in ((origin + (0.25 * size, 0), "$x$"), (origin + (0, 0.25 * size), "$y$")):
+        ax.annotate("", tip, origin, arrowprops={"arrowstyle": "->", "color": "0.2", "lw": 0.8})
+        ax.annotate(name, tip, textcoords="offset points", xytext=(2, 2), fontsize=9)
+    ax.annotate("", fg, origin, arrowprops={"arrowstyle": "->", "color": "0.5", "lw": 0.7,
+                                            "ls": "--", "shrinkA": 0, "shrinkB": 3})
+    ax.annotate("$O$", origin, textcoords="offset points", xytext=(-10, -10), fontsize=9)
+    ax.set_xlim(origin[0] - 0.08 * size, beta[0].max() + 0.12 * size)
+    ax.set_ylim(origin[1] - 0.1 * size, beta[1].max() + 0.1 * size)
+    ax.set_aspect("equal")
+    ax.axis("off")
