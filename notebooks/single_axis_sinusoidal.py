@@ -61,9 +61,10 @@ with open(outputs["errors"], "w", newline="") as fh:
     writer.writerows(rows)
 
 # %% [markdown]
-# ## Phase portraits (seed figure 6)
-# Solid: the complete solution from rest; dashed: the steady state it tends to.  A panel
-# without a resonance says so instead of drawing another frequency in its place.
+# ## Phase portraits (source figure 6)
+# Solid, pale: the complete solution from rest; dashed, dark, drawn on top: the steady state
+# it tends to.  A panel without a resonance says so instead of drawing another frequency in
+# its place.
 
 # %%
 fig, axes = plotting.grid(omega0s, lams)
@@ -79,28 +80,45 @@ for i, omega0 in enumerate(omega0s):
                 continue
             q, qd = single_axis.response(omega0=omega0, lam=lam, gamma=gamma, t=t, F=p["F"])
             qp, qdp = single_axis.steady_state(omega0, lam, gamma, t, p["F"])
-            ax.plot(q, qd, color=color, label=plotting.case_label(case))
-            ax.plot(qp, qdp, color=color, ls="--", lw=0.8)
+            ax.plot(q, qd, color=color, lw=0.9, alpha=0.6, label=plotting.case_label(case))
+            # on top, darker and dashed: otherwise the solution that tends to it hides it
+            ax.plot(qp, qdp, color=plotting.darker(color), ls="--", lw=1.3, zorder=3)
 handles, labels = axes[0, 0].get_legend_handles_labels()
-fig.legend(handles, labels, loc="lower center", ncol=len(labels), frameon=False)
-fig.tight_layout(rect=(0, 0.04, 1, 1))
+handles += plotting.style_key()
+fig.legend(handles=handles, loc="lower center", ncol=3, frameon=False)
+fig.tight_layout(rect=(0, 0.07, 1, 1))
 style.savefig(fig, outputs["phase_portraits_sinusoidal"])
 
 # %% [markdown]
-# ## Steady-state amplitude (seed figure 7)
+# ## Steady-state amplitude (source figure 7)
+# On logarithmic axes: below resonance $A \approx \gamma^2F/\omega_0^2$ falls by decades, and
+# the peak at $\gamma_3$ is narrow when $\lambda \ll \omega_0$.  The frequency grid is
+# logarithmic, with points added across each peak (width of order $\lambda$) so that it is
+# resolved at any grid size.
 
 # %%
+def amplitude_grid(omega0, lam):
+    """γ [rad/s], logarithmic from ω₀/100, refined around the resonance γ₃ (or None)."""
+    top = p["gamma_plot_max_over_omega0"] * omega0
+    gamma = np.geomspace(1e-2 * omega0, top, p["n_gamma"])
+    g3 = single_axis.resonance(omega0, lam)
+    if g3 is not None:  # the peak's half width is about λ: 8 half widths either side
+        peak = g3 + lam * np.linspace(-8.0, 8.0, 81)
+        gamma = np.union1d(gamma, peak[(peak > gamma[0]) & (peak < top)])
+    return gamma, g3
+
+
 fig, axes = style.figure(1, len(omega0s), figsize=(7.2, 2.9), squeeze=False)
 for ax, omega0 in zip(axes[0], omega0s):
-    gamma = np.linspace(0.0, p["gamma_plot_max_over_omega0"] * omega0, p["n_gamma"])
     for color, lam in zip(plotting.CASE_COLORS, lams):
-        ax.plot(gamma, single_axis.amplitude(omega0, lam, gamma, F=p["F"]), color=color,
-                label=rf"$\lambda={lam:g}$")
-        g3 = single_axis.resonance(omega0, lam)
+        gamma, g3 = amplitude_grid(omega0, lam)
+        ax.loglog(gamma, single_axis.amplitude(omega0, lam, gamma, F=p["F"]), color=color,
+                  label=rf"$\lambda={lam:g}\,\mathrm{{s^{{-1}}}}$")
         if g3 is not None and g3 <= gamma[-1]:
-            ax.plot([g3], [single_axis.amplitude(omega0, lam, g3, F=p["F"])], "o", color=color, ms=4)
-    ax.axhline(p["F"], color="0.4", lw=0.7, ls=":")
-    ax.set_title(rf"$\omega_0={omega0:g}$")
+            peak = single_axis.amplitude(omega0, lam, g3, F=p["F"])
+            ax.plot([g3], [peak], "o", color=color, ms=4)
+    ax.axhline(p["F"], color="0.4", lw=0.7, ls=":", label=r"$F$ (limit $\gamma \to \infty$)")
+    ax.set_title(rf"$\omega_0={omega0:g}$ rad/s")
     ax.set_xlabel(r"$\gamma$ [rad/s]")
 axes[0, 0].set_ylabel(r"$A(\omega_0,\lambda;\gamma)$ [m]")
 handles, labels = axes[0, 0].get_legend_handles_labels()

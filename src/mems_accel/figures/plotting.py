@@ -1,4 +1,7 @@
-"""Figures of the single-axis model; every figure uses the style of :mod:`mems_accel.figures.style`."""
+"""Plotting helpers shared by the notebooks; every figure uses :mod:`mems_accel.figures.style`."""
+
+from matplotlib.colors import to_rgb
+from matplotlib.lines import Line2D
 
 from mems_accel.figures import style
 
@@ -17,7 +20,7 @@ def grid(omega0s, lams, width=7.2, height=6.6):
     fig, axes = style.figure(len(omega0s), len(lams), figsize=(width, height), squeeze=False)
     for i, w in enumerate(omega0s):
         for j, lam in enumerate(lams):
-            axes[i, j].set_title(rf"$\omega_0={w:g}$, $\lambda={lam:g}$")
+            axes[i, j].set_title(rf"$\omega_0={w:g}$ rad/s, $\lambda={lam:g}\,\mathrm{{s^{{-1}}}}$")
     for ax in axes.flat:
         ax.locator_params(axis="x", nbins=4)
     for ax in axes[-1]:
@@ -25,6 +28,17 @@ def grid(omega0s, lams, width=7.2, height=6.6):
     for ax in axes[:, 0]:
         ax.set_ylabel(r"$\dot q_1$ [m/s]")
     return fig, axes
+
+
+def darker(color, factor=0.55):
+    """`color` mixed with black: the same hue, dark enough to stand out on top of it."""
+    return tuple(factor * c for c in to_rgb(color))
+
+
+def style_key(solid="complete solution", dashed="steady state"):
+    """Legend handles that explain the line styles, in black: solid, then dashed."""
+    return [Line2D([], [], color="0.15", label=solid),
+            Line2D([], [], color="0.15", ls="--", lw=1.3, label=dashed)]
 
 
 def note(ax, text):
@@ -38,7 +52,7 @@ COORDS = ((r"$q_1$ [m]", r"$\dot q_1$ [m/s]"), (r"$q_2$ [m]", r"$\dot q_2$ [m/s]
 
 
 def dual_axis_phase_portraits(result, width=7.2, height=2.6):
-    """q₁, q₂, q₃ against their rates; the part after a breakdown is drawn grey and labelled."""
+    """q₁, q₂, q₃ against their rates; the part after a breakdown is drawn grey, labelled."""
     fig, axes = style.figure(1, 3, figsize=(width, height))
     stop = result.t.size if result.breakdown_time is None else int(
         (result.t < result.breakdown_time).sum()) + 1
