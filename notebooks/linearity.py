@@ -20,9 +20,10 @@ params, inputs, outputs = defaults("linearity")
 import csv
 
 import numpy as np
+from matplotlib.lines import Line2D
 
 from mems_accel import linearity
-from mems_accel.figures import style
+from mems_accel.figures import plotting, style
 from mems_accel.derivation import linearity as derivation
 from mems_accel.pipeline.results import fixed, sci, write_json
 
@@ -87,20 +88,32 @@ print(header + "\n" + body)
 
 # %%
 zeta = np.linspace(p["zeta_max"] / p["n_zeta"], p["zeta_max"], p["n_zeta"])
-fig, axes = style.figure(1, 2, figsize=(7.2, 3.0), sharex=True)
+fig, axes = style.figure(1, 2, figsize=(7.2, 3.2), sharex=True)
+exact_top = 0.0
 for color, E in zip(("C0", "C1", "C2", "C3"), p["E"]):
     exact = linearity.gamma_max_exact(1.0, zeta, E)
+    exact_top = max(exact_top, float(np.nanmax(exact)))
     axes[0].plot(zeta, exact, color=color, label=f"$E={E:g}$")
     axes[0].plot(zeta, linearity.gamma_max_series(1.0, zeta, E), color=color, ls="--", lw=0.8)
-    axes[1].plot(zeta, linearity.gamma_max_series(1.0, zeta, E) / exact - 1, color=color)
-    axes[1].plot(zeta, linearity.gamma_max_small_damping(1.0, E) / exact - 1, color=color, ls=":")
+    series = linearity.gamma_max_series(1.0, zeta, E) / exact - 1
+    axes[1].plot(zeta, 100 * series, color=color)
+    axes[1].plot(zeta, 100 * (linearity.gamma_max_small_damping(1.0, E) / exact - 1),
+                 color=color, ls=":")
 for ax in axes:
     ax.axvline(1 / np.sqrt(2), color="0.5", lw=0.7)
-    ax.set_xlabel(r"$\zeta = \lambda/\omega_0$")
-axes[0].set_ylabel(r"$\gamma_{max}/\omega_0$")
-axes[1].set_ylabel("relative error of the approximation")
-axes[1].set_ylim(-1, 2)
-axes[0].legend()
+    ax.set_xlabel(r"$\zeta = \lambda/\omega_0$ [1]")
+# The series bound diverges as ζ → 1/√2: both axes are cut to the range of the exact bound
+# and of a useful error, or the diverging curve alone would set the scale.
+axes[0].set_ylim(0, 1.25 * exact_top)
+axes[0].set_ylabel(r"$\gamma_\mathrm{max}/\omega_0$ [1]")
+axes[1].set_ylim(-100, 100)
+axes[1].set_ylabel(r"error of the approximation to $\gamma_\mathrm{max}$ [%]")
+plotting.note(axes[1], "axis cut at ±100 %: the series\nbound diverges at ζ = 1/√2 (grey)")
+axes[0].legend(handles=axes[0].get_legend_handles_labels()[0]
+               + plotting.style_key("exact", "series, γ² term"), fontsize=7, loc="upper left")
+axes[1].legend(handles=[Line2D([], [], color="0.15", label="series, γ² term"),
+                        Line2D([], [], color="0.15", ls=":", label=r"$\omega_0\sqrt{E}$")],
+               fontsize=7, loc="lower right")
 fig.tight_layout()
 style.savefig(fig, outputs["linearity_errors"])
 
@@ -116,11 +129,11 @@ grid = linearity.gamma_max_map(zeta, E_map)
 fig, ax = style.figure(figsize=(5.6, 3.6))
 mesh = ax.pcolormesh(zeta, E_map, grid["gamma_max_over_omega0"], shading="nearest", cmap="viridis",
                      rasterized=True)
-fig.colorbar(mesh, ax=ax, label=r"$\gamma_{max}/\omega_0$")
-ax.plot(grid["zeta_opt"], E_map, color="w", lw=1.2, label=r"$\zeta_{opt}(E)$")
+fig.colorbar(mesh, ax=ax, label=r"$\gamma_\mathrm{max}/\omega_0$ [1]")
+ax.plot(grid["zeta_opt"], E_map, color="w", lw=1.2, label=r"$\zeta_\mathrm{opt}(E)$")
 ax.axvline(1 / np.sqrt(2), color="w", ls="--", lw=0.9, label=r"$\zeta = 1/\sqrt{2}$")
-ax.set_xlabel(r"$\zeta = \lambda/\omega_0$")
-ax.set_ylabel(r"$E$")
+ax.set_xlabel(r"$\zeta = \lambda/\omega_0$ [1]")
+ax.set_ylabel(r"$E$ [1]")
 ax.grid(False)
 ax.legend(loc="upper right")
 fig.tight_layout()
