@@ -41,12 +41,17 @@ equations = {key: rf"{name}(t) = " + sm.latex(sm.factor(e))
 for eq in equations.values():
     print(eq)
 
-fig, ax = style.figure(figsize=(6.0, 3.0))
-for values, name in zip((f2.f(t), f2.fdot(t), f2.fddot(t)), names):
-    ax.plot(t, values, label=f"${name}$")
-ax.set_xlim(0, 6)
-ax.set_xlabel(r"$t$ [s]")
-ax.legend()
+# One panel per derivative: each has its own unit, so none can share another's y-axis.
+units = ("m", "m/s", r"m/s$^2$")
+fig, axes = style.figure(3, 1, figsize=(6.0, 4.6), sharex=True)
+for ax, color, values, name, unit in zip(axes, ("C0", "C1", "C2"),
+                                         (f2.f(t), f2.fdot(t), f2.fddot(t)), names, units):
+    ax.plot(t, values, color=color)
+    ax.set_ylabel(f"${name}(t)$ [{unit}]")
+    ax.locator_params(axis="y", nbins=4)
+axes[-1].set_xlim(0, 6)
+axes[-1].set_xlabel(r"$t$ [s]")
+fig.align_ylabels(axes)
 fig.tight_layout()
 style.savefig(fig, outputs["polynomial_forcing"])
 
