@@ -37,8 +37,8 @@ for color, k in zip(("C0", "C1", "C2", "C3", "C4", "C5"), sorted({p["k"] for p i
     here = [p for p in points if p["k"] == k and p["gamma_max_dual"] is not None]
     ax.plot([p["zeta"] for p in here], [p["gamma_max_dual"] / p["omega_t"] for p in here], "o",
             color=color, ms=5, label=f"dual axis, $k = {k:g}$ N/m")
-ax.set_xlabel(r"$\zeta = c/(m\,\omega_t)$")
-ax.set_ylabel(r"$\gamma_{max}/\omega_t$")
+ax.set_xlabel(r"$\zeta = c/(m\,\omega_t)$ [1]")
+ax.set_ylabel(r"$\gamma_\mathrm{max}/\omega_t$ [1]")
 ax.legend(fontsize=7)
 fig.tight_layout()
 style.savefig(fig, outputs["dual_axis_gamma_max"])
