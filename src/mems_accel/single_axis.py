@@ -7,9 +7,11 @@ the tests compare them with the SymPy derivation and with each other.
 
 import numpy as np
 from scipy.integrate import solve_ivp
+from scipy.optimize import brentq, minimize_scalar
 
 from mems_accel._validate import nonnegative, positive, times
 
+HALF_POWER_DB = float(10 * np.log10(2.0))  # "3 dB": a power ratio of 2, |H/H(0)| = √2
 RTOL = 1e-11  # default relative tolerance of solve_ivp [1]
 ATOL = 1e-12  # default absolute tolerance [m, m/s]
 
@@ -139,3 +141,210 @@ def simulate_many(omega0, lam, forcing, t, rtol=RTOL, atol=ATOL):
         cases = "; ".join(f"omega0={w:g}, lam={v:g}, forcing={f.label}" for w, v, f in zip(omega0, lam, forcing))
         raise RuntimeError(f"single-axis integration failed for {cases}: {sol.message}")
     return [(sol.y[i], sol.y[n + i]) for i in range(n)]
+
+
+# --- frequency response -------------------------------------------------------------------
+
+
+def transfer_function(omega0, lam, gamma):
+    """Steady-state ratio H(γ) = q/f̈ = −1/((ω₀² − γ²) + 2iλγ) of eq (7) [s²].
+
+    Parameters
+    ----------
+    omega0, lam : float
+        Natural frequency ω₀ [rad/s] (> 0) and damping coefficient λ [1/s] (≥ 0).
+    gamma : array_like, shape(n,) or scalar
+        Forcing frequencies γ [rad/s].
+
+    Returns
+    -------
+    ndarray of complex, shape like `gamma`
+        H; H(0) = −1/ω₀² (a static acceleration displaces the mass against it), and
+        |H| γ² F is :func:`amplitude`.
+    """
+    omega0, lam = positive("omega0", omega0), nonnegative("lam", lam)
+    gamma = np.asarray(gamma, dtype=float)
+    with np.errstate(divide="ignore"):  # infinite at undamped resonance, as it should be
+        return -1.0 / ((omega0**2 - gamma**2) + 2j * lam * gamma)
+
+
+def group_delay(omega0, lam, gamma):
+    """Group delay τ(γ) = −d arg H/dγ = 2λ(ω₀² + γ²)/D [s], D = (ω₀² − γ²)² + (2λγ)².
+
+    Since arg H = π − φ with φ of :func:`phase`, τ = dφ/dγ; τ(0) = 2λ/ω₀² = 2ζ/ω₀.
+    Vectorised over `gamma` [rad/s]; returns an array shaped like it.
+    """
+    omega0, lam = positive("omega0", omega0), nonnegative("lam", lam)
+    gamma = np.asarray(gamma, dtype=float)
+    d = (omega0**2 - gamma**2) ** 2 + (2 * lam * gamma) ** 2
+    with np.errstate(divide="ignore", invalid="ignore"):
+        return 2 * lam * (omega0**2 + gamma**2) / d
+
+
+def gain_db(omega0, lam, gamma):
+    """Gain |H(γ)|/|H(0)| in decibels, 20 log₁₀: −10 log₁₀((1 − x²)² + (2ζx)²), x = γ/ω₀.
+
+    Vectorised over `gamma` [rad/s]; returns an array shaped like it [dB].
+    """
+    omega0, lam = positive("omega0", omega0), nonnegative("lam", lam)
+    x, zeta = np.asarray(gamma, dtype=float) / omega0, lam / omega0
+    with np.errstate(divide="ignore"):
+        return -10 * np.log10((1 - x**2) ** 2 + (2 * zeta * x) ** 2)
+
+
+def gain_crossing(zeta, gain_db=HALF_POWER_DB):
+    """Lowest γ/ω₀ at which the gain first rises to `gain_db` > 0 dB, or nan if it never does.
+
+    |H(γ)/H(0)|² = g² with y = (γ/ω₀)² is y² + (4ζ² − 2)y + 1 − g⁻² = 0; the rising side
+    is the smaller root, which exists only while the resonance peak reaches g.
+
+    Parameters
+    ----------
+    zeta : array_like
+        Damping ratio ζ = λ/ω₀ (≥ 0).
+    gain_db : float
+        Gain level above the static gain [dB], > 0; the default is the "+3 dB" point.
+
+    Returns
+    -------
+    float or ndarray
+        γ/ω₀, shaped like `zeta`; at ζ = 0 and +3 dB it is √(1 − 1/√2) ≈ 0.541.
+    """
+    gain_db = positive("gain_db", gain_db)
+    zeta = np.asarray(zeta, dtype=float)
+    if np.any(~np.isfinite(zeta) | (zeta < 0)):
+        raise ValueError(f"`zeta` must be non-negative and finite, got {zeta!r}")
+    b, c = 1 - 2 * zeta**2, 1 - 10 ** (-gain_db / 10)  # y² − 2by + c = 0
+    disc = b**2 - c
+    with np.errstate(invalid="ignore"):
+        y = c / (b + np.sqrt(disc))  # = b − √disc without cancellation
+    x = np.where((b > 0) & (disc >= 0), np.sqrt(y), np.nan)
+    return x.item() if x.ndim == 0 else x
+
+
+def damping_for_gain_crossing(x, gain_db=HALF_POWER_DB):
+    """ζ at which the rising `gain_db` point falls at γ/ω₀ = `x`, or nan if none does.
+
+    Solves the quadratic of :func:`gain_crossing` for ζ²: 4ζ²y = 1 − g⁻² − (1 − y)², y = x².
+    Only x at or above the undamped crossing, √(1 − g⁻¹) with g the gain, is reachable.
+    """
+    x, gain_db = positive("x", x), positive("gain_db", gain_db)
+    y = x**2
+    zeta2 = (1 - 10 ** (-gain_db / 10) - (1 - y) ** 2) / (4 * y)
+    return float(np.sqrt(zeta2)) if zeta2 >= 0 and 2 * zeta2 < 1 - y else float("nan")
+
+
+# --- step response and settling -----------------------------------------------------------
+
+
+def step_error(omega0, lam, t):
+    """u(t) = (q − q∞)/(−q∞) for a unit step f̈ = 1 from rest, q∞ = −1/ω₀²; u(0) = 1.
+
+    u = e^{−λt}(C + λS) with C, S of :func:`_free_response`.  Past ζ = 2/√3 the two real
+    poles p₁ = ω₀²/(λ + s) (slow, without cancellation) and p₂ = λ + s, s = √(λ² − ω₀²), are
+    used instead, u = (p₂e^{−p₁t} − p₁e^{−p₂t})/(p₂ − p₁), since cosh(st) would overflow.
+    Vectorised over `t` [s]; returns an array shaped like it [1].
+    """
+    omega0, lam = positive("omega0", omega0), nonnegative("lam", lam)
+    t = np.asarray(t, dtype=float)
+    if 3 * lam**2 >= 4 * omega0**2:  # s ≥ λ/2: p₂ − p₁ = 2s ≥ λ, no cancellation
+        s = np.sqrt(lam**2 - omega0**2)
+        p1, p2 = omega0**2 / (lam + s), lam + s
+        return (p2 * np.exp(-p1 * t) - p1 * np.exp(-p2 * t)) / (2 * s)
+    C, S, _, _ = _free_response(omega0, lam, t)
+    return np.exp(-lam * t) * (C + lam * S)
+
+
+def _last_peak_index(omega0, lam, tol):
+    """Largest n ≥ 0 with |u(nπ/Ω)| = e^{−λnπ/Ω} > tol (under-damped), else 0.
+
+    The extrema of u are at tₙ = nπ/Ω, Ω = √(ω₀² − λ²), since u̇ = −ω₀² e^{−λt} sin(Ωt)/Ω.
+    """
+    w2 = omega0**2 - lam**2
+    if w2 <= 0:
+        return 0
+    decrement = lam * np.pi / np.sqrt(w2)  # −ln|u| gained per half period
+    n = int(np.ceil(np.log(1 / tol) / decrement)) - 1
+    while n > 0 and np.exp(-decrement * n) <= tol:  # guard the rounding of ceil
+        n -= 1
+    while np.exp(-decrement * (n + 1)) > tol:
+        n += 1
+    return n
+
+
+def settling_time(omega0, lam, tol=0.02):
+    """Last time t_s at which |q − q∞| > tol·|q∞| after a unit step in f̈, from rest [s].
+
+    Computed from the exact step response :func:`step_error`.  Under-damped: the last
+    extremum tₙ above the band is known in closed form and u is monotone between extrema, so
+    t_s is the one root of |u| = tol in (tₙ, tₙ₊₁).  Otherwise u falls monotonically from 1.
+
+    Parameters
+    ----------
+    omega0, lam : float
+        Natural frequency ω₀ [rad/s] and damping coefficient λ [1/s].
+    tol : float
+        Half-width of the band relative to |q∞|, in (0, 1).
+
+    Returns
+    -------
+    float
+        t_s [s]; inf for λ = 0 (the oscillation never decays).
+    """
+    omega0, lam, tol = positive("omega0", omega0), nonnegative("lam", lam), positive("tol", tol)
+    if not tol < 1:
+        raise ValueError(f"`tol` must lie in (0, 1), got {tol!r}")
+    if lam == 0:
+        return float("inf")
+    n = _last_peak_index(omega0, lam, tol)
+    if lam < omega0:
+        half = np.pi / np.sqrt(omega0**2 - lam**2)
+        lo, hi, sign = n * half, (n + 1) * half, (-1) ** n
+    else:
+        lo, hi, sign = 0.0, 1 / lam, 1
+        while step_error(omega0, lam, hi) > tol:  # slowest decay rate ≥ ω₀²/(2λ)
+            lo, hi = hi, 2 * hi
+    return brentq(lambda x: sign * step_error(omega0, lam, x) - tol, lo, hi,
+                  xtol=1e-16 / omega0, rtol=4 * np.finfo(float).eps)
+
+
+def fastest_settling(tol=0.02, zeta_range=(1e-2, 10.0), n=2000, xtol=1e-13):
+    """Damping ratio ζ that minimises ω₀ t_s, found numerically, and that minimum.
+
+    ω₀ t_s depends on ζ alone and jumps down wherever an extremum of the step response
+    leaves the band, so it is scanned on a log grid first.  If the best sample sits next to
+    such a jump, the jump is located by bisection on :func:`_last_peak_index` (the minimum is
+    attained on its upper side, where the extremum just touches the band); otherwise a
+    bounded scalar minimisation refines it.
+
+    Parameters
+    ----------
+    tol : float
+        Band half-width of :func:`settling_time`, in (0, 1).
+    zeta_range : (float, float)
+        Damping ratios scanned [1].
+    n : int
+        Number of log-spaced samples.
+    xtol : float
+        Final bracket width in ζ.
+
+    Returns
+    -------
+    zeta : float
+        ζ of the fastest settling [1].
+    omega0_ts : float
+        ω₀ t_s there [1 (rad)].
+    """
+    zeta = np.geomspace(*zeta_range, n)
+    ts = np.array([settling_time(1.0, z, tol) for z in zeta])
+    k = int(np.clip(np.argmin(ts), 1, n - 2))
+    lo, hi = zeta[k - 1], zeta[k + 1]
+    if _last_peak_index(1.0, lo, tol) != _last_peak_index(1.0, hi, tol):
+        n_hi = _last_peak_index(1.0, hi, tol)
+        while hi - lo > xtol:
+            mid = 0.5 * (lo + hi)
+            lo, hi = (lo, mid) if _last_peak_index(1.0, mid, tol) == n_hi else (mid, hi)
+        return float(hi), settling_time(1.0, hi, tol)
+    best = minimize_scalar(lambda z: settling_time(1.0, z, tol), bounds=(lo, hi),
+                           method="bounded", options={"xatol": xtol})
+    return float(best.x), float(best.fun)

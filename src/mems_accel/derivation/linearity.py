@@ -275,3 +275,72 @@ def latex():
         "gamma_max_series": _latex(sm.Eq(g_max, _gamma_max_series_display(), evaluate=False)),
         "gamma_max_small_damping": _latex(sm.Eq(g_max, gamma_max_small_damping())),
     }
+
+
+# --- the optimal damping ratio in closed form ---------------------------------------------
+
+zeta = sm.symbols("zeta", positive=True)  # damping ratio λ/ω0
+
+
+@lru_cache(maxsize=None)
+def peak_response_ratio():
+    """r_max(ζ): r at the stationary point γ² = ω0²(1 − 2ζ²) of D, derived (for 2ζ² < 1)."""
+    d = ((omega0**2 - gamma**2) ** 2 + (2 * lam * gamma) ** 2).subs(lam, zeta * omega0)
+    y = sm.symbols("y", positive=True)  # y = γ²
+    (y_star,) = sm.solve(sm.diff(d.subs(gamma, sm.sqrt(y)), y), y)
+    r = response_ratio().subs(lam, zeta * omega0).subs(gamma, sm.sqrt(y_star))
+    return sm.simplify(r)
+
+
+@lru_cache(maxsize=None)
+def zeta_opt_squared():
+    """ζ_opt²(E): the root u = ζ² of r_max² = (1 + E)² below 1/2, solved by SymPy.
+
+    r_max² = 1/(4u(1 − u)) makes r_max = 1 + E a quadratic in u; of its two roots, both in
+    (0, 1), the smaller lies where 2ζ² < 1 and r_max is defined.
+    """
+    u = sm.symbols("u", positive=True)
+    condition = sm.Eq(peak_response_ratio().subs(zeta, sm.sqrt(u)) ** 2, (1 + E) ** 2)
+    # Pick the smaller root at one E (E = 1); zeta_opt_checks proves 2u < 1 for every E.
+    (root,) = [x for x in sm.solve(condition, u) if (2 * x - 1).subs(E, 1) < 0]
+    half = sm.S.Half
+    return half - sm.factor(sm.cancel(half - root))  # 1/2 − √(E(E+2))/(2(E+1))
+
+
+def zeta_opt():
+    """ζ_opt(E) = √(ζ_opt²): the damping whose resonance peak of r just touches 1 + E."""
+    return sm.sqrt(zeta_opt_squared())
+
+
+@lru_cache(maxsize=None)
+def zeta_opt_checks():
+    """Symbolic checks of :func:`zeta_opt`, by name (True: passed).
+
+    ``solves_peak_condition``: r_max(ζ_opt)² − (1 + E)² simplifies to 0 (both sides are
+    positive, so r_max(ζ_opt) = 1 + E); ``below_butterworth``: 1 − 2ζ_opt² > 0 for every E > 0
+    (so the peak exists there); ``butterworth_limit``: ζ_opt → 1/√2 as E → 0.
+    """
+    u = zeta_opt_squared()
+    r2 = peak_response_ratio().subs(zeta, sm.sqrt(u)) ** 2
+    s = sm.symbols("s", positive=True)  # E = s² keeps the radicals of E apart
+    margin = sm.simplify((1 - 2 * u).subs(E, s**2))
+    return {
+        "solves_peak_condition": _is_zero(r2 - (1 + E) ** 2),
+        "below_butterworth": margin.is_positive is True,
+        "butterworth_limit": _is_zero(sm.limit(zeta_opt(), E, 0) - 1 / sm.sqrt(2)),
+    }
+
+
+def zeta_opt_latex():
+    """LaTeX of r_max(ζ) and of ζ_opt(E), printed from the expressions above.
+
+    Returns
+    -------
+    dict of str to str
+        ``peak_response_ratio`` and ``zeta_opt``.
+    """
+    r_max, z_opt = sm.Symbol(r"r_{\mathrm{max}}"), sm.Symbol(r"\zeta_{\mathrm{opt}}")
+    return {
+        "peak_response_ratio": sm.latex(sm.Eq(r_max, peak_response_ratio(), evaluate=False)),
+        "zeta_opt": sm.latex(sm.Eq(z_opt, zeta_opt(), evaluate=False)),
+    }
