@@ -269,3 +269,39 @@ def test_latex_strings():
         r"\gamma_{max} = \omega_{0}^{2} \sqrt{\frac{E}{\omega_{0}^{2} - 2 \lambda^{2}}}")
     assert r"\left|" in tex["linearity_condition"] and "O\\left(\\gamma^{6}\\right)" in (
         tex["relative_error_series"])
+
+
+# --- ζ_opt in closed form, derived symbolically -------------------------------------------
+
+
+def test_symbolic_zeta_opt_checks_pass():
+    from mems_accel.derivation import linearity as derivation
+
+    assert all(derivation.zeta_opt_checks().values()), derivation.zeta_opt_checks()
+
+
+@pytest.mark.parametrize("E", [1e-4, 0.01, 0.05, 0.1, 0.3, 0.9])
+def test_symbolic_zeta_opt_matches_bisection_and_closed_form(E):
+    import sympy as sm
+
+    from mems_accel.derivation import linearity as derivation
+
+    z = float(derivation.zeta_opt().subs(derivation.E, sm.Float(E, 30)))
+    # The bisection counts a peak within PEAK_RTOL of 1 + E as touching, which moves its ζ by
+    # about PEAK_RTOL·r_max/|dr_max/dζ|, dr_max/dζ = −(1 − 2ζ²)/(2ζ²(1 − ζ²)^(3/2)).
+    slope = (1 - 2 * z**2) / (2 * z**2 * (1 - z**2) ** 1.5)
+    shift = lin.PEAK_RTOL * (1 + E) / slope
+    assert z == pytest.approx(lin.optimal_damping_ratio(E).zeta, abs=4 * shift + 1e-14)
+    assert z == pytest.approx(lin.optimal_damping_ratio_closed_form(E), rel=1e-12)
+
+
+def test_symbolic_peak_ratio_matches_numerical_peak():
+    import sympy as sm
+
+    from mems_accel.derivation import linearity as derivation
+
+    r_max = sm.lambdify(derivation.zeta, derivation.peak_response_ratio())
+    for zeta in (0.05, 0.3, 0.6):
+        gamma = np.linspace(0.0, 2.0, 200001)
+        assert r_max(zeta) == pytest.approx(np.max(lin.response_ratio(gamma, 1.0, zeta)),
+                                            rel=1e-8)

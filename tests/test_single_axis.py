@@ -104,3 +104,162 @@ def test_cases_integrated_together_match_the_analytic_solutions():
 def test_cases_of_different_lengths_are_refused():
     with pytest.raises(ValueError, match="same length"):
         single_axis.simulate_many(omega0=[1.0, 2.0], lam=[0.5], forcing=[forcing.polynomial(A=1.0)], t=T)
+
+
+# --- frequency response -------------------------------------------------------------------
+
+GAMMA = np.geomspace(1e-3, 1e3, 601)
+
+
+@pytest.mark.parametrize("omega0,lam", [(1.0, 0.5), (5.0, 0.2), (10.0, 30.0)])
+def test_transfer_function_matches_amplitude_phase_and_limits(omega0, lam):
+    H = single_axis.transfer_function(omega0, lam, GAMMA)
+    F = 0.7
+    assert np.allclose(np.abs(H) * GAMMA**2 * F, single_axis.amplitude(omega0, lam, GAMMA, F),
+                       rtol=1e-13, atol=0)
+    # H = −e^{−iφ}/|P|: −H lags by exactly the phase φ of eq (28)
+    assert np.allclose(np.angle(-H), -single_axis.phase(omega0, lam, GAMMA), atol=1e-13)
+    assert single_axis.transfer_function(omega0, lam, 0.0) == -1 / omega0**2
+    assert abs(single_axis.transfer_function(omega0, lam, 1e8) * 1e16 - 1) < 1e-6  # → 1/γ²
+    # it solves eq (7): (−γ² + 2iλγ + ω₀²) H = −1
+    assert np.allclose((omega0**2 - GAMMA**2 + 2j * lam * GAMMA) * H, -1, rtol=1e-13, atol=0)
+
+
+@pytest.mark.parametrize("omega0,lam", [(1.0, 0.5), (5.0, 0.2), (10.0, 30.0)])
+def test_group_delay_is_minus_the_derivative_of_the_phase(omega0, lam):
+    g = np.geomspace(1e-2 * omega0, 1e2 * omega0, 301)
+    h = 1e-6 * g  # central difference, error O(h²) relative
+    unwrapped = lambda x: np.unwrap(np.angle(single_axis.transfer_function(omega0, lam, x)))
+    numeric = -(unwrapped(g + h) - unwrapped(g - h)) / (2 * h)
+    tau = single_axis.group_delay(omega0, lam, g)
+    assert np.allclose(tau, numeric, rtol=1e-6, atol=0)
+    assert single_axis.group_delay(omega0, lam, 0.0) == pytest.approx(2 * lam / omega0**2, rel=1e-15)
+
+
+def test_gain_db_closed_forms():
+    assert single_axis.gain_db(2.0, 0.3, 0.0) == 0.0
+    # at γ = ω₀ the gain is 1/(2ζ): ζ = 0.05 gives +20 dB exactly
+    assert single_axis.gain_db(2.0, 0.1, 2.0) == pytest.approx(20.0, rel=1e-14)
+    # far above resonance the magnitude falls 40 dB per decade
+    hi = single_axis.gain_db(1.0, 0.3, np.array([1e3, 1e4]))
+    assert hi[0] - hi[1] == pytest.approx(40.0, rel=1e-6)
+
+
+def test_gain_crossing_closed_forms():
+    x0 = np.sqrt(1 - 1 / np.sqrt(2))  # ζ = 0: (1 − x²)² = 1/2
+    assert single_axis.gain_crossing(0.0) == pytest.approx(x0, rel=1e-14)
+    assert x0 == pytest.approx(0.5412, abs=1e-4)
+    # the peak 1/(2ζ√(1−ζ²)) reaches √2 only while ζ² ≤ (1 − 1/√2)/2
+    z_limit = np.sqrt((1 - 1 / np.sqrt(2)) / 2)
+    assert np.isnan(single_axis.gain_crossing(z_limit * 1.001))
+    assert np.isfinite(single_axis.gain_crossing(z_limit * 0.999))
+    for zeta in (0.02, 0.1, 0.3):
+        x = single_axis.gain_crossing(zeta)
+        g = single_axis.gain_db(1.0, zeta, x)
+        assert g == pytest.approx(10 * np.log10(2), rel=1e-12)
+        assert single_axis.gain_db(1.0, zeta, 0.999 * x) < g  # rising there
+        assert single_axis.damping_for_gain_crossing(x) == pytest.approx(zeta, rel=1e-10)
+    # +3 dB at exactly half the resonance needs a gain above the undamped 4/3 (2.50 dB)
+    assert single_axis.gain_db(1.0, 0.0, 0.5) == pytest.approx(20 * np.log10(4 / 3), rel=1e-14)
+    assert np.isnan(single_axis.damping_for_gain_crossing(0.5))
+
+
+# --- settling time ------------------------------------------------------------------------
+
+
+def _settling_by_integration(omega0, lam, tol):
+    """Independent t_s: dense solve_ivp of q̈ + 2λq̇ + ω₀²q = −1 and a fine sample scan."""
+    from scipy.integrate import solve_ivp
+
+    q_inf = -1 / omega0**2
+    t_end = 3 * max(np.log(1 / tol) / lam, 2 * lam * np.log(1 / tol) / omega0**2)
+    sol = solve_ivp(lambda t, x: [x[1], -1 - 2 * lam * x[1] - omega0**2 * x[0]], (0, t_end),
+                    [0.0, 0.0], method="DOP853", rtol=1e-12, atol=1e-14 / omega0**2,
+                    dense_output=True)
+    t = np.linspace(0, t_end, 400001)
+    outside = np.abs(sol.sol(t)[0] - q_inf) > tol * abs(q_inf)
+    return t[np.nonzero(outside)[0][-1]], t[1] - t[0]
+
+
+@pytest.mark.parametrize("omega0,lam", [(1.0, 0.05), (2.0, 0.9), (1.0, 0.7797), (1.0, 1.0),
+                                        (3.0, 3.3), (1.0, 4.0)])
+def test_settling_time_against_integration(omega0, lam):
+    ts = single_axis.settling_time(omega0, lam, tol=0.02)
+    numeric, dt = _settling_by_integration(omega0, lam, 0.02)
+    assert numeric <= ts <= numeric + dt + 1e-9 * ts
+
+
+def test_settling_time_light_damping_asymptote():
+    tol = 0.02
+    for zeta in (1e-3, 1e-2, 0.1):
+        ts = single_axis.settling_time(1.0, zeta, tol)
+        half = np.pi / np.sqrt(1 - zeta**2)
+        # the extrema e^{−λnπ/Ω} straddle ln(1/tol)/λ, and the envelope bounds |u|
+        assert abs(ts - np.log(1 / tol) / zeta) <= half
+        assert ts <= np.log(1 / (tol * np.sqrt(1 - zeta**2))) / zeta
+    assert single_axis.settling_time(1.0, 0.0) == np.inf
+
+
+def test_settling_time_heavy_damping_grows_like_lambda():
+    tol = 0.02
+    for zeta in (10.0, 100.0, 1000.0):
+        ts = single_axis.settling_time(1.0, zeta, tol)
+        # slow pole → ω₀²/(2λ): t_s → 2λ ln(1/tol)/ω₀², relative error O(ζ⁻²)
+        assert ts / (2 * zeta * np.log(1 / tol)) == pytest.approx(1, rel=2 / zeta**2)
+
+
+def test_step_error_starts_at_one_and_is_continuous_across_regimes():
+    t = np.linspace(0, 20, 201)
+    assert single_axis.step_error(1.0, 0.3, 0.0) == pytest.approx(1.0, rel=1e-15)
+    for lam in (1.0, 2 / np.sqrt(3)):  # critical damping and the switch of formula
+        a, b = (single_axis.step_error(1.0, lam * (1 + s), t) for s in (-1e-9, 1e-9))
+        assert np.max(np.abs(a - b)) < 1e-7
+
+
+@pytest.mark.parametrize("tol", [0.02, 0.05, 0.01])
+def test_fastest_settling_where_the_first_overshoot_touches_the_band(tol):
+    zeta, w_ts = single_axis.fastest_settling(tol)
+    # overshoot e^{−πζ/√(1−ζ²)} = tol, solved for ζ
+    L = np.log(1 / tol)
+    assert zeta == pytest.approx(L / np.sqrt(np.pi**2 + L**2), abs=1e-9)
+    grid = np.linspace(0.3, 3.0, 541)
+    assert w_ts <= min(single_axis.settling_time(1.0, z, tol) for z in grid) + 1e-9
+    numeric, dt = _settling_by_integration(1.0, zeta * (1 + 1e-6), tol)
+    assert w_ts == pytest.approx(numeric, abs=2 * dt)
+
+
+# --- fidelity of the reading for the start-and-stop motion --------------------------------
+
+
+def test_reading_matches_the_integrator():
+    from mems_accel import fidelity
+
+    f2, t = forcing.polynomial(A=1.0), np.linspace(0.0, 10.0, 20001)
+    for omega0, lam in [(1.0, 0.5), (10.0, 0.5), (3.0, 9.0), (3.0, 3.0)]:
+        q, _ = single_axis.simulate(omega0, lam, f2, t)
+        diff = np.max(np.abs(fidelity.reading(omega0, lam, f2, t) + omega0**2 * q))
+        assert diff <= 1e-5 * np.max(np.abs(f2.fddot(t)))  # input interpolation, O(Δt²)
+
+
+def test_reading_error_vanishes_quasi_statically():
+    import sympy as sm
+
+    from mems_accel import fidelity
+    from mems_accel.derivation.single_axis import t as t_sym
+
+    f2, t, zeta = forcing.polynomial(A=1.0), np.linspace(0.0, 10.0, 40001), 0.5
+    jerk = sm.lambdify(t_sym, f2.expr.diff(t_sym, 3), "numpy")(t)
+    # −ω₀²q = f̈ − (2ζ/ω₀) f⃛ + O(ω₀⁻²): ω₀ × error → 2ζ max|f⃛| / max|f̈|
+    limit = 2 * zeta * np.max(np.abs(jerk)) / np.max(np.abs(f2.fddot(t)))
+    errors = [fidelity.reading_error(w, zeta * w, f2, t) for w in (25.0, 100.0, 400.0)]
+    assert errors[0] > errors[1] > errors[2]
+    assert 400.0 * errors[2] == pytest.approx(limit, rel=5e-3)
+
+
+def test_omega0_for_error_hits_the_target():
+    from mems_accel import fidelity
+
+    f2, t = forcing.polynomial(A=1.0), np.linspace(0.0, 10.0, 20001)
+    w = fidelity.omega0_for_error(0.5, f2, t, target=0.05, omega0_start=300.0)
+    assert fidelity.reading_error(w, 0.5 * w, f2, t) == pytest.approx(0.05, rel=1e-6)
+    assert fidelity.reading_error(1.2 * w, 0.6 * w, f2, t) < 0.05
