@@ -8,11 +8,17 @@ single_axis:
   rtol: 1.0e-9
   atol: 1.0e-10
   error_target: 1.0e-6
+  fidelity_zeta: [0.5]
+  fidelity_n_t: 4001
 linearity:
   omega0_wide: [1.0, 10.0]
   lam_wide: [0.0, 0.5, 5.0]
   n_zeta: 40
   n_E: 20
+frequency_response:
+  zeta: [0.05, 0.7071]
+  n_x: 101
+  n_zeta: 60
 dual_axis:
   rtol: 1.0e-8
   atol: 1.0e-10

@@ -15,6 +15,11 @@ single_axis:
   rtol: 1.0e-11             # relative tolerance of solve_ivp
   atol: 1.0e-12             # absolute tolerance of solve_ivp [m, m/s]
   error_target: 1.0e-8      # largest admitted |analytic − numerical| [m]
+  fidelity_target: 0.05     # admitted peak error of the reading −ω₀²q against f̈₂, relative
+  fidelity_zeta: [0.05, 0.2, 0.5, 0.7, 1.0]   # ζ at which the ω₀ for that error is found
+  fidelity_t_end: 10.0      # the peak error is taken over t ∈ [0, fidelity_t_end] [s]
+  fidelity_n_t: 20001       # equally spaced samples in that window
+  fidelity_omega0_start: 1000.0   # highest ω₀ tried in that search [rad/s]
 
 linearity:
   E: [0.01, 0.05, 0.1]      # tolerances of |Aω₀²/(γ²F) − 1| ≤ E
@@ -44,13 +49,26 @@ dual_axis:
   damped: {c: [0.0, 0.2, 1.0], q0: [0.1, 0.05, 0.3], t_end: 20.0}
   animation: {gamma: 5.0, frames: 60, fps: 8, snapshot_time: 2.0}
 
+frequency_response:
+  zeta: [0.05, 0.2, 0.5, 0.7071, 1.0, 2.0]   # damping ratios of the Bode plot and table
+  x_min: 0.01               # Bode plot spans γ/ω₀ ∈ [x_min, x_max]
+  x_max: 100.0
+  n_x: 801
+  tol: 0.02                 # settling band, relative to |q∞|
+  zeta_settle_min: 0.01     # settling-time curve spans ζ ∈ [min, max]
+  zeta_settle_max: 10.0
+  n_zeta: 400
+  E: 0.05                   # linearity band whose ζ_opt is compared with the fastest settling
+
 realistic:
   device: ADXL1005
   source: "Analog Devices, ADXL1005 data sheet, Rev. 0: sensor resonance frequency 42 kHz, output 3 dB bandwidth about 21 kHz"
   f_res_hz: 42000.0         # resonance of the sensing element, taken as ω₀/2π [Hz]
-  bandwidth_hz: 21000.0     # the datasheet's 3 dB output bandwidth [Hz]
+  bandwidth_hz: 21000.0     # the datasheet's "3 dB" frequency: a +3 dB gain point [Hz]
+  bandwidth_rel_tol: 0.1    # "about": the +3 dB point may lie this much above it, relative
+  T: 300.0                  # temperature of the Brownian noise floor [K]
   m_kg: 1.0e-9              # proof mass [kg]: assumed, 1 µg (not on the datasheet)
-  zeta: [0.02, 0.2, 0.6]    # damping ratios to compare (not on the datasheet)
+  zeta: [0.02, 0.2, 0.6]    # further damping ratios to compare (designs, not this device)
   E: [0.01, 0.05, 0.1]      # linearity bands
   g: 9.80665                # standard gravity [m/s²]
 

@@ -216,9 +216,9 @@ def gain_crossing(zeta, gain_db=HALF_POWER_DB):
         raise ValueError(f"`zeta` must be non-negative and finite, got {zeta!r}")
     b, c = 1 - 2 * zeta**2, 1 - 10 ** (-gain_db / 10)  # y² − 2by + c = 0
     disc = b**2 - c
-    with np.errstate(invalid="ignore"):
+    with np.errstate(invalid="ignore", divide="ignore"):
         y = c / (b + np.sqrt(disc))  # = b − √disc without cancellation
-    x = np.where((b > 0) & (disc >= 0), np.sqrt(y), np.nan)
+        x = np.where((b > 0) & (disc >= 0), np.sqrt(y), np.nan)
     return x.item() if x.ndim == 0 else x
 
 

@@ -1,0 +1,122 @@
+# %% [markdown]
+# # Frequency response, group delay and settling of the single-axis accelerometer
+#
+# The steady state of eq. (7) under a packaging acceleration $\ddot f = a\,e^{i\gamma t}$ is
+# $q = H(\gamma)\,\ddot f$ with $H = -1/(\omega_0^2 - \gamma^2 + 2i\lambda\gamma)$.  The Bode plot
+# shows $|H|\omega_0^2$ (the gain relative to the static one) and the phase against
+# $\gamma/\omega_0$; the group delay is $\tau = -d\arg H/d\gamma$.  The recovery time of the
+# source report is made precise as the 2 % settling time after a step in acceleration.
+
+# %% tags=["parameters"]
+# Defaults for working by hand; under the workflow an injected cell takes this one's place.
+from mems_accel.pipeline.notebook import defaults
+
+workflow = False  # the workflow's injected cell sets True
+params, inputs, outputs = defaults("frequency_response")
+
+# %%
+import numpy as np
+import sympy as sm
+
+from mems_accel import linearity, single_axis
+from mems_accel.derivation import linearity as derivation
+from mems_accel.figures import style
+from mems_accel.pipeline.results import fixed, write_json
+
+p = params["frequency_response"]
+x = np.geomspace(p["x_min"], p["x_max"], p["n_x"])  # γ/ω₀; ω₀ = 1 rad/s without loss
+
+# %% [markdown]
+# ## Bode plot and group delay
+
+# %%
+fig, axes = style.figure(3, 1, figsize=(5.6, 6.4), sharex=True)
+for color, zeta in zip([f"C{i}" for i in range(10)], p["zeta"]):
+    H = single_axis.transfer_function(1.0, zeta, x)
+    label = rf"$\zeta = {zeta:g}$"
+    axes[0].semilogx(x, single_axis.gain_db(1.0, zeta, x), color=color, label=label)
+    axes[1].semilogx(x, np.degrees(np.unwrap(np.angle(-H))), color=color)
+    axes[2].loglog(x, single_axis.group_delay(1.0, zeta, x), color=color)
+axes[0].axhline(10 * np.log10(2), color="0.5", ls=":", lw=0.8)
+axes[0].set_ylim(-40, 25)
+axes[0].set_ylabel(r"$20\log_{10}(|H|\omega_0^2)$ [dB]")
+axes[1].set_ylabel(r"$\arg(-H)$ [deg]")
+axes[1].set_yticks([-180, -90, 0])
+axes[2].set_ylabel(r"$\omega_0\tau$ [1]")
+axes[2].set_xlabel(r"$\gamma/\omega_0$ [1]")
+axes[0].legend(fontsize=7, ncol=2, loc="lower left")
+fig.tight_layout()
+style.savefig(fig, outputs["bode"])
+
+# %% [markdown]
+# ## Settling time against damping
+# A unit step in $\ddot f$ from rest; $t_s$ is the last time $|q - q_\infty| > $ tol $|q_\infty|$.
+
+# %%
+tol, E = p["tol"], p["E"]
+zetas = np.geomspace(p["zeta_settle_min"], p["zeta_settle_max"], p["n_zeta"])
+w_ts = np.array([single_axis.settling_time(1.0, z, tol) for z in zetas])
+z_fast, w_ts_min = single_axis.fastest_settling(tol)
+z_opt = linearity.optimal_damping_ratio(E).zeta
+w_ts_opt = single_axis.settling_time(1.0, z_opt, tol)
+# "More damping shortens recovery" holds (in trend, through jumps) only up to z_fast: no grid
+# point settles faster than z_fast, and past it t_s rises at every step in ζ.
+min_on_grid = bool(np.all(w_ts >= w_ts_min - 1e-9))
+rises_above = bool(np.all(np.diff(w_ts[zetas > z_fast]) > 0))
+heavy = w_ts[-1] / (2 * zetas[-1] * np.log(1 / tol))  # → 1: t_s ≈ 2λ ln(1/tol)/ω₀²
+assert min_on_grid and rises_above, (min_on_grid, rises_above)
+
+fig, ax = style.figure(figsize=(5.6, 3.4))
+ax.loglog(zetas, w_ts, color="C0", lw=1.0, label=rf"$\omega_0 t_s$, {100 * tol:g} % band")
+ax.loglog(zetas, np.log(1 / tol) / zetas, color="0.5", ls="--", lw=0.8,
+          label=r"$\ln(1/\mathrm{tol})/\zeta$")
+ax.loglog(zetas, 2 * zetas * np.log(1 / tol), color="0.5", ls=":", lw=0.8,
+          label=r"$2\zeta\ln(1/\mathrm{tol})$")
+ax.plot([z_fast], [w_ts_min], "o", color="C3", ms=4, label=rf"fastest, $\zeta = {z_fast:.3f}$")
+ax.axvline(z_opt, color="C2", lw=0.9, label=rf"$\zeta_{{\mathrm{{opt}}}}$ for $E = {E:g}$")
+ax.set_ylim(0.5 * w_ts_min, 2 * w_ts.max())
+ax.set_xlabel(r"$\zeta = \lambda/\omega_0$ [1]")
+ax.set_ylabel(r"$\omega_0 t_s$ [1]")
+ax.legend(fontsize=7)
+fig.tight_layout()
+style.savefig(fig, outputs["settling_time"])
+
+# %% [markdown]
+# ## $\zeta_{opt}$ in closed form, from SymPy
+
+# %%
+checks = derivation.zeta_opt_checks()
+assert all(checks.values()), checks
+z_sym = float(derivation.zeta_opt().subs(derivation.E, sm.Float(E, 30)))
+assert abs(z_sym - linearity.optimal_damping_ratio_closed_form(E)) < 1e-12
+gam, w0, lam = derivation.gamma, derivation.omega0, derivation.lam
+H_sym = -1 / (w0**2 - gam**2 + 2 * sm.I * lam * gam)
+tau_sym = sm.simplify(sm.diff(sm.atan(2 * lam * gam / (w0**2 - gam**2)), gam))
+equations = {**derivation.zeta_opt_latex(),
+             "transfer_function": r"H(\gamma) = " + sm.latex(H_sym),
+             "group_delay": r"\tau(\gamma) = " + sm.latex(tau_sym)}
+for eq in equations.values():
+    print(eq)
+
+# %%
+rows = []
+for zeta in p["zeta"]:
+    x3 = single_axis.gain_crossing(zeta)
+    peak = linearity.peak_ratio(zeta)
+    rows.append(f"| {zeta:g} | {1 / (2 * zeta):.3g} | {20 * np.log10(peak):.2f} "
+                f"| {'n/a' if np.isnan(x3) else f'{x3:.3f}'} "
+                f"| {2 * zeta:.3g} | {single_axis.settling_time(1.0, zeta, tol):.3g} |")
+table = ("| $\\zeta$ | $Q$ | peak gain [dB] | +3 dB at $\\gamma/\\omega_0$ | $\\omega_0\\tau(0)$ "
+         "| $\\omega_0 t_s$ |\n|---:|---:|---:|---:|---:|---:|\n" + "\n".join(rows))
+print(table)
+write_json(outputs["equations"], equations)
+write_json(outputs["tables"], {"damping_ratios": table})
+write_json(outputs["numbers"], {
+    "tol_percent": f"{100 * tol:g} %", "E": f"{E:g}",
+    "zeta_fastest": fixed(z_fast, 3), "omega0_ts_min": fixed(w_ts_min, 2),
+    "zeta_opt": fixed(z_opt, 3), "omega0_ts_at_zeta_opt": fixed(w_ts_opt, 2),
+    "ts_ratio_at_zeta_opt": fixed(w_ts_opt / w_ts_min, 2),
+    "heavy_ratio": fixed(heavy, 4), "zeta_heavy": f"{zetas[-1]:g}",
+    "x_plus3db_undamped": fixed(single_axis.gain_crossing(0.0), 3),
+    "zeta_no_plus3db": fixed(np.sqrt((1 - 1 / np.sqrt(2)) / 2), 3),
+})
