@@ -92,9 +92,61 @@ style.savefig(fig, outputs["phase_portraits_polynomial"])
 # %%
 peak = max(float(np.max(np.abs(q))) for q, _ in solutions.values())
 write_json(outputs["equations"], equations)
-write_json(outputs["numbers"], {
+numbers = {  # written with the fidelity numbers below
     "A": f"{p['A']:g}",
     "max_error_duhamel": f"${sci(max_error)}$",
     "n_check_times": str(check_idx.size),
     "peak_displacement": f"${sci(peak, 3)}$",
+}
+
+# %% [markdown]
+# ## Fidelity: the reading $-\omega_0^2 q_1$ against $\ddot f_2$
+# Quasi-statically $q_1 \approx -\ddot f_2/\omega_0^2$, so $-\omega_0^2 q_1$ is the device's
+# reading of the packaging acceleration.  Its peak error relative to $\max|\ddot f_2|$ is given
+# for each device, and, at fixed $\zeta$, the $\omega_0$ above which it stays within the target.
+
+# %%
+from mems_accel import fidelity
+
+t_fid = np.linspace(0.0, p["fidelity_t_end"], p["fidelity_n_t"])
+peak_errors = {(w, lam): fidelity.reading_error(w, lam, f2, t_fid) for w, lam in pairs}
+needed = {z: fidelity.omega0_for_error(z, f2, t_fid, target=p["fidelity_target"],
+                                       omega0_start=p["fidelity_omega0_start"])
+          for z in p["fidelity_zeta"]}
+fig, axes = plotting.grid(omega0s, lams)
+for i, omega0 in enumerate(omega0s):
+    for j, lam in enumerate(lams):
+        ax = axes[i, j]
+        ax.plot(t_fid, f2.fddot(t_fid), color="0.4", lw=0.9, label=r"$\ddot f_2$")
+        ax.plot(t_fid, fidelity.reading(omega0, lam, f2, t_fid), color="C0", lw=0.9,
+                label=r"$-\omega_0^2 q_1$")
+        ax.set_xlim(0, 6)
+        ax.text(0.97, 0.05, f"{100 * peak_errors[omega0, lam]:.0f} %", transform=ax.transAxes,
+                ha="right", fontsize=7)
+for ax in axes[-1, :]:
+    ax.set_xlabel(r"$t$ [s]")  # the grid's defaults label a phase portrait
+for ax in axes[:, 0]:
+    ax.set_ylabel(r"acceleration [m/s$^2$]")
+axes[0, 0].legend(fontsize=6)
+fig.tight_layout()
+style.savefig(fig, outputs["polynomial_fidelity"])
+
+# %%
+fid_rows = "\n".join(f"| {z:g} | {w:.3g} | {lam:.3g} |" for z, w, lam in
+                     ((z, w, z * w) for z, w in needed.items()))
+fid_table = (f"| $\\zeta$ | $\\omega_0$ for {100 * p['fidelity_target']:g} % [rad/s] "
+             "| $\\lambda$ [1/s] |\n|---:|---:|---:|\n" + fid_rows)
+dev_rows = "\n".join(f"| {w:g} | {lam:g} | {lam / w:.3g} | {100 * e:.1f} % |"
+                     for (w, lam), e in peak_errors.items())
+dev_table = ("| $\\omega_0$ [rad/s] | $\\lambda$ [1/s] | $\\zeta$ | peak error |\n"
+             "|---:|---:|---:|---:|\n" + dev_rows)
+print(dev_table + "\n\n" + fid_table)
+write_json(outputs["tables"], {"fidelity_devices": dev_table, "fidelity_omega0": fid_table})
+write_json(outputs["numbers"], {
+    **numbers,
+    "fidelity_target": f"{100 * p['fidelity_target']:g} %",
+    "fidelity_t_end": f"{p['fidelity_t_end']:g}",
+    "fidelity_error_min": f"{100 * min(peak_errors.values()):.1f} %",
+    "fidelity_error_max": f"{100 * max(peak_errors.values()):.1f} %",
+    **{f"fidelity_omega0_zeta_{z:g}".replace(".", "_"): f"{w:.3g}" for z, w in needed.items()},
 })
