@@ -2,8 +2,10 @@
 # # A commercial-grade accelerometer in SI units
 #
 # The single-axis results with the resonance of a real sensing element, taken from a public
-# datasheet, and an assumed proof mass: the stiffness this implies, the static displacement
-# per $g$, and the linear operating range for a few bands $E$ and damping ratios.
+# data sheet, and an assumed proof mass.  The data sheet's "3 dB" frequency at half the
+# resonance is a point where the gain has *risen* by 3 dB, so it fixes the damping: light.
+# With that damping: the stiffness, the displacement per $g$, the linear bands $\pm E$, the
+# +3 dB band, and the thermomechanical noise floor over each band.
 
 # %% tags=["parameters"]
 # Defaults for working by hand; under the workflow an injected cell takes this one's place.
@@ -15,7 +17,7 @@ params, inputs, outputs = defaults("realistic")
 # %%
 import numpy as np
 
-from mems_accel import linearity
+from mems_accel import linearity, noise, single_axis
 from mems_accel.figures import style
 from mems_accel.pipeline.results import fixed, sci, write_json
 
@@ -25,34 +27,87 @@ k = p["m_kg"] * omega0**2  # k = m ω₀² [N/m]
 per_g = p["g"] / omega0**2  # static displacement per g: m g = k x [m]
 print(f"omega0 = {omega0:.4g} rad/s, k = {k:.4g} N/m, displacement per g = {per_g:.4g} m")
 
+# %% [markdown]
+# ## The damping the data sheet implies
+# For a second-order response the rising +3 dB point lies at or above
+# $\omega_0\sqrt{1 - 1/\sqrt2}$ (reached as $\zeta \to 0$), so "+3 dB at half the resonance"
+# cannot hold exactly.  Taking "about" to allow the point `bandwidth_rel_tol` above the stated
+# frequency bounds $\zeta$ from above (and $Q$ from below); the bound is used as the device.
+
 # %%
+x_stated = p["bandwidth_hz"] / p["f_res_hz"]
+x_undamped = single_axis.gain_crossing(0.0)
+needed_tol = x_undamped / x_stated - 1  # the least "about" that any damping can meet
+zeta_dev = single_axis.damping_for_gain_crossing((1 + p["bandwidth_rel_tol"]) * x_stated)
+assert np.isfinite(zeta_dev), (
+    f"no damping puts +3 dB within {p['bandwidth_rel_tol']:g} of the stated frequency; "
+    f"at least {needed_tol:.4f} is needed")
+Q_min = 1 / (2 * zeta_dev)
+f_plus3 = single_axis.gain_crossing(zeta_dev) * p["f_res_hz"]
+gain_at_stated = single_axis.gain_db(1.0, zeta_dev, x_stated)
+gain_at_stated_undamped = single_axis.gain_db(1.0, 0.0, x_stated)
+# Like with like: the +3 dB point is the band E = √2 − 1 on the overshoot side.
+E_3db = 10 ** (single_axis.HALF_POWER_DB / 20) - 1
+g_3db, side_3db = linearity.gamma_max_exact(omega0, zeta_dev * omega0, E_3db, return_side=True)
+assert side_3db == 1 and abs(g_3db / (2 * np.pi) - f_plus3) <= 1e-9 * f_plus3
+print(f"zeta <= {zeta_dev:.4f} (Q >= {Q_min:.3g}); +3 dB at {f_plus3:.0f} Hz")
+
+# %% [markdown]
+# ## Linear bands and the noise floor over each
+# Brownian noise density $a_n = \sqrt{4k_BT\omega_0/(mQ)}$ (Gabrielson 1993); over a band
+# $[0, B]$ its r.m.s. value is $a_n\sqrt{B}$.  Each row uses its own $Q = 1/(2\zeta)$; for the
+# device, $Q_{min}$ makes the noise an upper bound.
+
+# %%
+def density(zeta):
+    """Brownian noise density [m s⁻² Hz^-1/2] at damping ratio `zeta`."""
+    return noise.brownian_acceleration(p["m_kg"], omega0, 1 / (2 * zeta), p["T"])
+
+
+a_n = density(zeta_dev)
+ug, mg = 1e6 / p["g"], 1e3 / p["g"]  # m/s² → µg, mg
 rows = []
-for zeta in p["zeta"]:
+for zeta in [zeta_dev, *p["zeta"]]:
     for E in p["E"]:
         gmax, side = linearity.gamma_max_exact(omega0, zeta * omega0, E, return_side=True)
         rows.append((zeta, E, gmax / (2 * np.pi), linearity.SIDE_LABELS[side]))
-head = "| $\\zeta$ | $E$ | linear up to [kHz] | fraction of $f_{res}$ | side |\n|---:|---:|---:|---:|:-:|"
-body = "\n".join(f"| {z:g} | {E:g} | {f / 1e3:.2f} | {f / p['f_res_hz']:.3f} | ${s}$ |" for z, E, f, s in rows)
+head = ("| $\\zeta$ | $E$ | linear up to [kHz] | fraction of $f_{\\mathrm{res}}$ | side "
+        "| noise density [$\\mu g/\\sqrt{\\mathrm{Hz}}$] | noise over the band [mg r.m.s.] |\n"
+        "|---:|---:|---:|---:|:-:|---:|---:|")
+body = "\n".join(
+    f"| {z:.3g}{' (device)' if z == zeta_dev else ''} | {E:g} | {f / 1e3:.2f} "
+    f"| {f / p['f_res_hz']:.3f} | ${s}$ | {density(z) * ug:.3g} | {density(z) * np.sqrt(f) * mg:.3g} |"
+    for z, E, f, s in rows)
 print(head + "\n" + body)
 
 # %%
 f = np.linspace(1.0, 1.5 * p["f_res_hz"], 3000)
-fig, ax = style.figure(figsize=(5.6, 3.0))
-for color, zeta in zip(("C0", "C1", "C2", "C3"), p["zeta"]):
+fig, axes = style.figure(1, 2, figsize=(7.2, 3.2))
+for color, zeta in zip(("C3", "C0", "C1", "C2"), [zeta_dev, *p["zeta"]]):
     r = linearity.response_ratio(2 * np.pi * f, omega0, zeta * omega0)
-    ax.plot(f / 1e3, 100 * (r - 1), color=color, label=rf"$\zeta = {zeta:g}$")
+    label = rf"$\zeta = {zeta:.3g}$" + (" (device)" if zeta == zeta_dev else "")
+    for ax in axes:
+        ax.plot(f / 1e3, 100 * (r - 1), color=color, label=label)
 for E in p["E"]:
-    ax.axhspan(-100 * E, 100 * E, color="0.5", alpha=0.08)
-ax.axvline(p["bandwidth_hz"] / 1e3, color="0.3", ls=":", lw=0.9, label="datasheet 3 dB bandwidth")
-ax.set_ylim(-50, 50)
-ax.set_xlabel("forcing frequency [kHz]")
-ax.set_ylabel(r"$A\omega_0^2/(\gamma^2 F) - 1$ [%]")
-ax.legend(fontsize=7, loc="lower left")
+    axes[0].axhspan(-100 * E, 100 * E, color="0.5", alpha=0.08)
+axes[1].axhspan(-100 * p["E"][0], 100 * p["E"][0], color="0.5", alpha=0.15)
+for ax in axes:
+    ax.axvline(p["bandwidth_hz"] / 1e3, color="0.3", ls=":", lw=0.9, label="data sheet's 3 dB")
+    ax.set_xlabel(r"forcing frequency $\gamma/2\pi$ [kHz]")
+axes[0].axvline(f_plus3 / 1e3, color="C3", ls="--", lw=0.8, label=r"+3 dB, $\zeta_{\mathrm{dev}}$")
+axes[0].set_yscale("symlog", linthresh=1.0)  # linear within ±1 %, logarithmic beyond
+axes[0].set_ylim(-100, 1e3)
+axes[0].set_ylabel(r"$A\omega_0^2/(\gamma^2 F) - 1$ [%]")
+axes[1].set_xlim(0, 0.6 * p["f_res_hz"] / 1e3)
+axes[1].set_ylim(-2 * 100 * p["E"][0], 2 * 100 * p["E"][0])
+axes[1].set_ylabel(rf"zoom: $\pm{100 * p['E'][0]:g}$ % band [%]")
+axes[0].legend(fontsize=6, loc="upper left")
 fig.tight_layout()
 style.savefig(fig, outputs["realistic_linear_range"])
 
 # %%
-best = max(rows, key=lambda r: r[2] if r[1] == p["E"][0] else 0)
+band = {E: f_ for z, E, f_, _ in rows if z == zeta_dev}
+best = max((r for r in rows if r[1] == p["E"][0] and r[0] != zeta_dev), key=lambda r: r[2])
 write_json(outputs["tables"], {"linear_range": head + "\n" + body})
 write_json(outputs["numbers"], {
     "device": p["device"], "source": p["source"],
@@ -60,5 +115,21 @@ write_json(outputs["numbers"], {
     "m_ug": f"{p['m_kg'] * 1e9:g}",
     "k": f"${sci(k, 3)}$", "omega0": f"${sci(omega0, 3)}$",
     "per_g_pm": fixed(per_g * 1e12, 1),
-    "E_small": f"{p['E'][0]:g}", "E_small_percent": f"{100 * p['E'][0]:g} %", "n_zeta": str(len(p["zeta"])), "best_zeta": f"{best[0]:g}", "best_khz": f"{best[2] / 1e3:.1f}",
+    "E_small": f"{p['E'][0]:g}", "E_small_percent": f"{100 * p['E'][0]:g} %",
+    "n_zeta": str(len(p["zeta"])),
+    "plus3db_undamped_khz": fixed(x_undamped * p["f_res_hz"] / 1e3, 2),
+    "gain_at_stated_undamped_db": fixed(gain_at_stated_undamped, 2),
+    "needed_rel_tol_percent": f"{100 * needed_tol:.1f} %",
+    "bandwidth_rel_tol_percent": f"{100 * p['bandwidth_rel_tol']:g} %",
+    "zeta_device": fixed(zeta_dev, 3), "Q_min": f"{Q_min:.2g}",
+    "plus3db_device_khz": fixed(f_plus3 / 1e3, 2), "gain_at_stated_db": fixed(gain_at_stated, 2),
+    "E_3db": fixed(E_3db, 3), "T": f"{p['T']:g}",
+    "noise_ug_rthz": f"{a_n * ug:.3g}", "noise_m_s2_rthz": f"${sci(a_n, 2)}$",
+    "noise_displacement_fm_rthz": f"{a_n / omega0**2 * 1e15:.3g}",
+    "band_small_khz": f"{band[p['E'][0]] / 1e3:.2f}",
+    "noise_band_small_mg": f"{a_n * np.sqrt(band[p['E'][0]]) * mg:.3g}",
+    "noise_plus3db_mg": f"{a_n * np.sqrt(f_plus3) * mg:.3g}",
+    "resolution_band_small_fm": f"{a_n * np.sqrt(band[p['E'][0]]) / omega0**2 * 1e15:.3g}",
+    # kept for the report's current text: the widest E_small band among the designs
+    "best_zeta": f"{best[0]:g}", "best_khz": f"{best[2] / 1e3:.1f}",
 })
