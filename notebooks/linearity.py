@@ -51,8 +51,13 @@ assert all(symbolic.values()), "symbolic linearity checks failed"
 grids = {"seed": (seed_omega0, seed_lam), "wide": (p["omega0_wide"], p["lam_wide"])}
 for name, (w, lam) in grids.items():
     linearity.verify(w, lam, p["E"], rtol=p["rtol"])
-n_verified = sum(len(w) * len(lam) for w, lam in grids.values()) * len(p["E"])
-print(f"{n_verified} cases verified to rtol = {p['rtol']:g}")
+# The source report's pairs may also lie in the wider grid: count each (ω₀, λ, E) once, and
+# say how many distinct (ζ, E) that is, since γ_max/ω₀ depends on ζ and E alone.
+cases = sorted({(float(w), float(lam), float(E)) for ws, lams in grids.values()
+                for w in ws for lam in lams for E in p["E"]})
+n_verified = len(cases)
+n_distinct = len({(round(lam / w, 12), E) for w, lam, E in cases})
+print(f"{n_verified} distinct cases ({n_distinct} distinct (zeta, E)) verified to rtol = {p['rtol']:g}")
 
 # %% [markdown]
 # ## The seed's nine cases
@@ -63,7 +68,8 @@ wide = linearity.comparison_table(p["omega0_wide"], p["lam_wide"], p["E"])
 with open(outputs["comparison"], "w", newline="") as fh:
     writer = csv.DictWriter(fh, fieldnames=list(rows[0]))
     writer.writeheader()
-    writer.writerows(rows + wide)
+    # One row per (ω₀, λ, E): the two grids may share cases.
+    writer.writerows({(r["omega0"], r["lam"], r["E"]): r for r in rows + wide}.values())
 
 
 def percent(x):
@@ -171,6 +177,7 @@ write_json(outputs["tables"], {"seed_cases": header + "\n" + body, "optimal_damp
 write_json(outputs["errata"], {"errata": errata, "checks": symbolic})
 write_json(outputs["numbers"], {
     "n_verified": str(n_verified),
+    "n_distinct_zeta_E": str(n_distinct),
     "trend_omega0": f"{max(seed_omega0):g}", "trend": trend, "trend_lams": trend_lams,
     "rtol": f"${sci(p['rtol'], 1)}$",
     "E_list": ", ".join(f"{E:g}" for E in p["E"]),
