@@ -1,0 +1,225 @@
+"""What a reader must never see in the report: leaked markup, code, and broken layout.
+
+The report build runs :func:`check` on the PDF and the HTML before writing either, and fails
+on any finding.  Text checks read what a reader reads: the PDF's glyphs in reading order and
+the HTML's text outside typeset math.  Layout checks read the glyph boxes of every PDF page
+(pdfminer.six): no glyph may lie outside the text block (an equation or a table that
+overflows the margins) and no two glyphs may be printed over each other (overlapping cells,
+an equation number over its equation).
+"""
+
+import html as htmlmod
+import io
+import re
+from dataclasses import dataclass
+from html.parser import HTMLParser
+
+CM = 72 / 2.54  # PDF points per centimetre
+# The page of paper/template.typ: A4 with these margins (a test keeps the two in step).
+PAGE_MARGINS_CM = (2.2, 2.4)  # (x, y)
+TOLERANCE_PT = 1.0  # slack for glyph boxes that touch the margin
+GREEK = ("alpha", "beta", "gamma", "delta", "epsilon", "zeta", "theta", "iota", "kappa",
+         "lambda", "sigma", "upsilon", "omega", "varphi", "vartheta", "rho", "tau", "phi", "psi",
+         "chi", "Gamma", "Delta", "Theta", "Lambda", "Sigma", "Omega", "Phi", "Psi")
+# File names and web addresses may contain anything below; they are removed before the checks.
+FILE_NAME = re.compile(r"(?:https?://|doi:)\S+|[\w.-]*(?:/[\w.-]+)*\.(?:py|png|gif|json|csv|md"
+                       r"|html|lock|yaml|pdf|bib|typ|css|tsv|ipynb|dot|rst)\b")
+TEXT_RULES = {
+    "dollar sign": re.compile(r"\$"),
+    "backslash command": re.compile(r"\\[A-Za-z]+"),
+    "Markdown emphasis": re.compile(r"\*\*|__"),
+    "caret": re.compile(r"\^"),
+    "TeX subscript": re.compile(r"_\{"),
+    "ASCII arrow": re.compile(r"->|<-|=>"),
+    "ASCII comparison": re.compile(r"<=|>=|!="),
+    # ASCII after the parenthesis: typeset math sets its variables in math italic.
+    "code function": re.compile(r"\b(?:sqrt|exp|log|ln|sin|cos|tan|Im|Re|lim|d)\((?=[A-Za-z(])"),
+    "spelled-out Greek letter": re.compile(r"\b(?:%s)(?:_?\d+)?\b" % "|".join(GREEK)),
+    "code identifier": re.compile(r"\b[A-Za-z][A-Za-z0-9]*_[A-Za-z0-9_]+\b"),
+    "dotted code path": re.compile(r"\b[a-z_][a-z0-9_]*\.[a-z_][a-z0-9_]*(?:\(|\.[a-z_])"),
+}
+# Marks placed over or beside a base glyph by design (accents, primes).
+ACCENTS = set("˙¨ˆ˜¯´`'′″‴^~.·\u0307\u0308\u0302\u0303\u0304\u20d7→")
+
+
+OVERHANG = set("-\xad–—,.;:’”'\")")
+
+
+class GuardError(RuntimeError):
+    """The report shows the reader something it must not; the message lists every finding."""
+
+
+@dataclass(frozen=True)
+class Finding:
+    """One defect: where (e.g. "PDF page 3"), what kind, and the text around it."""
+
+    where: str
+    kind: str
+    excerpt: str
+
+    def __str__(self):
+        return f"{self.where}: {self.kind}: {self.excerpt!r}"
+
+
+@dataclass(frozen=True)
+class Glyph:
+    """One printed character; box (x0, y0, x1, y1) in points from the page's lower left."""
+
+    page: int
+    char: str
+    x0: float
+    y0: float
+    x1: float
+    y1: float
+
+    def core(self):
+        """The middle of the box, where the glyph's ink is whatever the font's side bearings."""
+        dx, dy = 0.2 * (self.x1 - self.x0), 0.3 * (self.y1 - self.y0)
+        return self.x0 + dx, self.y0 + dy, self.x1 - dx, self.y1 - dy
+
+
+def text_findings(text, where):
+    """Findings of :data:`TEXT_RULES` in `text` (file names and addresses excepted)."""
+    found = []
+    for line in text.splitlines():
+        plain = FILE_NAME.sub(" ", line)
+        for kind, rule in TEXT_RULES.items():
+            for m in rule.finditer(plain):
+                found.append(Finding(where, kind, plain[max(0, m.start() - 30):m.end() + 30]))
+    return found
+
+
+class _Text(HTMLParser):
+    """The text a reader of the HTML sees, with alt texts; typeset math, styles, scripts skipped."""
+
+    SKIP = {"math", "style", "script"}
+
+    def __init__(self):
+        super().__init__(convert_charrefs=True)
+        self.parts, self.depth = [], 0
+
+    def handle_starttag(self, tag, attrs):
+        if tag in self.SKIP:
+            self.depth += 1
+        alt = dict(attrs).get("alt")
+        if alt and not self.depth:
+            self.parts.append(f"\n{alt}\n")
+        if tag in {"p", "div", "tr", "li", "h1", "h2", "h3", "figcaption", "caption", "br"}:
+            self.parts.append("\n")
+
+    def handle_endtag(self, tag):
+        if tag in self.SKIP:
+            self.depth = max(0, self.depth - 1)
+
+    def handle_data(self, data):
+        if not self.depth:
+            self.parts.append(data)
+
+
+def html_text(page):
+    """The reader's text of the HTML `page` (a string)."""
+    parser = _Text()
+    parser.feed(page)
+    return htmlmod.unescape("".join(parser.parts))
+
+
+def glyphs(pdf):
+    """Every glyph of the PDF (bytes), page by page in content order; and the page sizes."""
+    from pdfminer.high_level import extract_pages
+    from pdfminer.layout import LTChar
+
+    found, sizes = [], []
+
+    def walk(obj, n):
+        if isinstance(obj, LTChar):
+            found.append(Glyph(n, obj.get_text(), obj.x0, obj.y0, obj.x1, obj.y1))
+        for child in getattr(obj, "_objs", None) or ():
+            walk(child, n)
+
+    for n, page in enumerate(extract_pages(io.BytesIO(pdf), laparams=None), start=1):
+        sizes.append((page.width, page.height))
+        walk(page, n)
+    return found, sizes
+
+
+def page_text(page_glyphs):
+    """Glyphs of one page joined in content order: a space at a gap, a newline at a new line."""
+    out, last = [], None
+    for g in page_glyphs:
+        if last is not None:
+            size = max(last.y1 - last.y0, 1.0)
+            if abs(g.y0 - last.y0) > 0.6 * size or g.x0 < last.x0 - size:
+                out.append("\n")
+            elif g.x0 - last.x1 > 0.15 * size and " " not in (g.char, last.char):
+                out.append(" ")
+        out.append("-" if g.char == "\xad" else g.char)
+        last = g
+    return "".join(out)
+
+
+def outside_block(all_glyphs, sizes, margins_cm=PAGE_MARGINS_CM):
+    """Glyphs outside the text block, except the page number and punctuation overhang."""
+    mx, my = (m * CM - TOLERANCE_PT for m in margins_cm)
+    found = []
+    for g in all_glyphs:
+        if not g.char.strip():
+            continue  # Typst keeps the space at the end of a justified line
+        width, height = sizes[g.page - 1]
+        # Typst hangs punctuation a little into the margin, by design.
+        slack = 0.5 * (g.y1 - g.y0) if g.char in OVERHANG else 0.0
+        x0, y0, x1, y1 = g.core()
+        inside = (mx - slack <= x0 and x1 <= width - mx + slack and my <= y0
+                  and y1 <= height - my)
+        folio = g.char.isdigit() and g.y1 < my  # the page number, set in the footer
+        if not (inside or folio):
+            line = page_text([h for h in all_glyphs if h.page == g.page and abs(h.y0 - g.y0) < 2])
+            found.append(Finding(f"PDF page {g.page}", "glyph outside the text block", line))
+    return _unique(found)
+
+
+def overprinted(all_glyphs, cell=12.0):
+    """Pairs of glyphs whose cores intersect: text printed over other text."""
+    grid, found = {}, []
+    for i, g in enumerate(all_glyphs):
+        if g.char in ACCENTS or not g.char.strip():
+            continue
+        x0, y0, x1, y1 = g.core()
+        for key in {(g.page, int(x // cell), int(y // cell)) for x in (x0, x1) for y in (y0, y1)}:
+            for j in grid.get(key, ()):
+                if j != i and _intersect(g.core(), all_glyphs[j].core()):
+                    h = all_glyphs[j]
+                    found.append(Finding(f"PDF page {g.page}", "glyphs printed over each other",
+                                         f"{h.char!s} over {g.char!s} at ({g.x0:.0f}, {g.y0:.0f}) pt"))
+            grid.setdefault(key, []).append(i)
+    return _unique(found)
+
+
+def _intersect(a, b):
+    return a[0] < b[2] and b[0] < a[2] and a[1] < b[3] and b[1] < a[3]
+
+
+def _unique(findings):
+    return list(dict.fromkeys(findings))
+
+
+def check_pdf(pdf, margins_cm=PAGE_MARGINS_CM):
+    """Every finding in the PDF (bytes): its text, then its layout."""
+    all_glyphs, sizes = glyphs(pdf)
+    found = []
+    for n in range(1, len(sizes) + 1):
+        text = page_text([g for g in all_glyphs if g.page == n])
+        found += text_findings(text, f"PDF page {n}")
+    return found + outside_block(all_glyphs, sizes, margins_cm) + overprinted(all_glyphs)
+
+
+def check(pdf=None, html=None):
+    """Raise :class:`GuardError` listing every finding in the PDF (bytes) and HTML (text)."""
+    found = []
+    if pdf is not None:
+        found += check_pdf(pdf)
+    if html is not None:
+        found += text_findings(html_text(html), "HTML")
+    if found:
+        shown = "\n".join(f"  {f}" for f in found[:60])
+        more = f"\n  ... and {len(found) - 60} more" if len(found) > 60 else ""
+        raise GuardError(f"the report shows {len(found)} defect(s):\n{shown}{more}")

@@ -1,0 +1,103 @@
+"""The report's guard: each check catches a known-bad input and passes a clean one."""
+
+import re
+
+import pytest
+
+from conftest import ROOT
+from mems_accel.pipeline import guard
+
+PAGE = "#set page(paper: \"a4\", margin: (x: {x}cm, y: {y}cm), numbering: \"1\")\n".format(
+    x=guard.PAGE_MARGINS_CM[0], y=guard.PAGE_MARGINS_CM[1])
+
+
+def pdf(body, tmp_path):
+    """A PDF made by Typst from `body` on the report's page, without system fonts."""
+    import typst
+
+    src = tmp_path / "doc.typ"
+    src.write_text(PAGE + "#set text(font: \"Libertinus Serif\", size: 10.5pt)\n" + body)
+    return typst.compile(str(src), ignore_system_fonts=True)
+
+
+CLEAN = ("= Results\nThe amplitude $A(omega_0, lambda, gamma) = F gamma^2 / sqrt((omega_0^2 - "
+         "gamma^2)^2 + 4 lambda^2 gamma^2)$ is drawn by notebooks/single_axis_sinusoidal.py.\n\n"
+         "$ dot(q)_1 + q'_1 = sin(gamma t) $\n")
+
+
+def test_a_clean_page_has_no_finding(tmp_path):
+    assert guard.check_pdf(pdf(CLEAN, tmp_path)) == []
+
+
+@pytest.mark.parametrize("text,kind", [
+    ("for $k {1, 25}$ N/m", "dollar sign"),
+    (r"(\omega_0, \lambda) = (1, 2.5)", "backslash command"),
+    ("I = d**2*m/12", "Markdown emphasis"),
+    ("omega_0^2 = 2", "caret"),
+    ("lim_{x} r = 0", "TeX subscript"),
+    ("so r - 1 -> 0", "ASCII arrow"),
+    ("when a <= b", "ASCII comparison"),
+    ("bounded by sqrt(E)", "code function"),
+    ("Im((w^2)+2i)", "code function"),
+    ("the limit is large for lambda", "spelled-out Greek letter"),
+    ("and omega0 too", "spelled-out Greek letter"),
+    ("check eom_without_fdot2 holds", "code identifier"),
+    ("see single_axis.resonance() here", "dotted code path"),
+    ("see mems_accel.linearity.seed here", "dotted code path"),
+])
+def test_each_text_rule_catches_its_leak(text, kind):
+    assert kind in {f.kind for f in guard.text_findings(text, "test")}
+
+
+def test_file_names_and_addresses_are_not_code():
+    text = ("Drawn by notebooks/single_axis_sinusoidal.py into figures/dual_axis_animation.gif; "
+            "see https://example.org/a_b and doi:10.1000/x_y.")
+    assert guard.text_findings(text, "test") == []
+
+
+def test_leaked_tex_in_a_pdf_is_found(tmp_path):
+    found = guard.check_pdf(pdf("for \\$k \\\\{1, 25\\\\}\\$ N/m and omega\n", tmp_path))
+    assert {"dollar sign", "spelled-out Greek letter"} <= {f.kind for f in found}
+    assert all(f.where == "PDF page 1" for f in found)
+
+
+def test_an_equation_past_the_margin_is_found(tmp_path):
+    long = " + ".join(f"x_{i}" for i in range(60))
+    found = guard.check_pdf(pdf(f"$ y = {long} $ <eq>\n", tmp_path))
+    assert "glyph outside the text block" in {f.kind for f in found}
+
+
+def test_text_placed_in_the_margin_is_found(tmp_path):
+    found = guard.check_pdf(pdf("Inside.\n#place(dx: -1.5cm)[Outside]\n", tmp_path))
+    assert [f.kind for f in found] == ["glyph outside the text block"]
+
+
+def test_the_page_number_and_hanging_punctuation_are_allowed(tmp_path):
+    words = " ".join(["word,"] * 400)  # many lines, each ending in a comma that may hang
+    assert guard.check_pdf(pdf(f"#set par(justify: true)\n{words}\n", tmp_path)) == []
+
+
+def test_words_printed_over_each_other_are_found(tmp_path):
+    body = "#place(dx: 1cm, dy: 1cm)[Hello]\n#place(dx: 1.1cm, dy: 1.05cm)[World]\n"
+    found = guard.check_pdf(pdf(body, tmp_path))
+    assert [f.kind for f in found] and {f.kind for f in found} == {"glyphs printed over each other"}
+
+
+def test_words_side_by_side_are_not_overprinted(tmp_path):
+    body = "#place(dx: 1cm, dy: 1cm)[Hello]\n#place(dx: 2.5cm, dy: 1cm)[World]\n"
+    assert guard.check_pdf(pdf(body, tmp_path)) == []
+
+
+def test_html_text_skips_typeset_math_and_reads_alt_text():
+    page = ('<p>See <math><annotation encoding="application/x-tex">\\omega_0</annotation></math>'
+            ' here.</p><img alt="plain $x$ alt"><style>a_b {}</style>')
+    text = guard.html_text(page)
+    assert "omega" not in text and "a_b" not in text and "plain $x$ alt" in text
+    with pytest.raises(guard.GuardError, match="dollar sign"):
+        guard.check(html=page)
+
+
+def test_the_guard_knows_the_template_margins():
+    template = (ROOT / "paper" / "template.typ").read_text()
+    x, y = re.search(r"margin: \(x: ([\d.]+)cm, y: ([\d.]+)cm\)", template).groups()
+    assert (float(x), float(y)) == guard.PAGE_MARGINS_CM
