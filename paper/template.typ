@@ -6,6 +6,7 @@
 #set text(font: "Libertinus Serif", size: 10.5pt, lang: "en")
 #set par(justify: true)
 #set heading(numbering: "1.1")
+#show heading: set text(hyphenate: false)
 #set math.equation(numbering: "(1)")
 // Figures carry their number in the caption text, written by the report builder.
 #set figure(numbering: none)
@@ -14,9 +15,13 @@
 // Long tables (the errata) must be able to continue on the next page.
 #show figure.where(kind: table): set block(breakable: true)
 #show link: set text(fill: rgb("#1f4e9c"))
+// A long table (the errata) breaks between rows and repeats its header on every page.
+#show table.cell: set par(justify: false)
+#show table.cell: set text(hyphenate: true)
 
+// The title is never hyphenated: a word split across its lines reads badly.
 #align(center)[
-  #text(size: 16pt, weight: "bold")[$title$]
+  #text(size: 16pt, weight: "bold", hyphenate: false)[$title$]
   $if(subtitle)$#v(0.3em) #text(size: 11pt)[$subtitle$]$endif$
 ]
 $if(abstract)$

@@ -7,6 +7,8 @@ rule report:
         source=source(paths.REPORT_SOURCE),
         template=source(paths.REPORT_TEMPLATE),
         css=source(paths.REPORT_CSS),
+        bibliography=source(paths.REFERENCES),
+        csl=source(paths.CSL),
         code=code(paths.PACKAGE / "pipeline" / "report.py"),
         results=[v for name in STEPS for v in nb_output(name).values()
                  if v.endswith((".json", ".png", ".csv", ".gif"))],
@@ -21,7 +23,7 @@ rule report:
         "benchmarks/report.tsv"
     shell:
         "python -m mems_accel.pipeline.report {input.source} --template {input.template}"
-        " --css {input.css} --results {input.results} --pdf {output.pdf} --html {output.html}"
+        " --css {input.css} --bibliography {input.bibliography} --results {input.results} --pdf {output.pdf} --html {output.html}"
         " --captions {output.captions} 2> >(tee {log} >&2)"
 
 

@@ -3,21 +3,34 @@
 The source ``paper/report.md`` is Markdown with placeholders that the pipeline fills:
 
 ``{{eq:NOTEBOOK.KEY}}``   alone on a line: a numbered display equation from
-                          ``results/NOTEBOOK/equations.json`` (LaTeX printed by SymPy);
+                          ``results/NOTEBOOK/equations.json``: LaTeX printed by SymPy, or a
+                          list of LaTeX lines (with ``&`` marking the alignment) that are set
+                          as one equation over aligned lines;
 ``{{num:NOTEBOOK.KEY}}``  a number or short text from ``results/NOTEBOOK/numbers.json``;
-``{{tab:NOTEBOOK.KEY}}``  alone on a line: a Markdown table from ``results/NOTEBOOK/tables.json``;
-``{{ref:NOTEBOOK.KEY}}``  the number of that equation, ``(n)``, or of a figure, ``Figure n``;
-``![caption](path){#fig-id}`` a figure, numbered in order of appearance.
+``{{tab:NOTEBOOK.KEY}}``  alone on a line: a Markdown table from ``results/NOTEBOOK/tables.json``,
+                          followed by its caption line ``: Caption. {#tbl-ID}``;
+``{{ref:NOTEBOOK.KEY}}``  a link to that equation, "(n)";
+``{{ref:fig.ID}}``, ``{{ref:tab.ID}}``, ``{{ref:sec.ID}}``  a link to the figure ``#fig-ID``,
+                          the table ``#tbl-ID`` or the heading ``{#sec-ID}``, with its number;
+``![caption](path){#fig-ID}`` a figure, numbered in order of appearance; its caption gets the
+                          notebook that drew it (from the step registry, linked to that
+                          notebook's executed HTML) and its plain text becomes the alt text;
+``[@key]``                a citation of ``paper/references.bib``, formatted by citeproc.
 
-Any placeholder left unresolved, a missing figure or a math conversion warning fails the
-build; the outputs are written only when everything resolved.
+Nothing is numbered by hand: numbers come from the order of the labels.  Any placeholder left
+unresolved, a missing figure or a math conversion warning fails the build, and so does any
+finding of the guard (:mod:`mems_accel.pipeline.guard`) on the rendered PDF or HTML; the
+outputs are written only when everything resolved and the guard found nothing.
 
 Command line::
 
-    python -m mems_accel.pipeline.report paper/report.md --pdf paper/report.pdf --html paper/report.html
+    python -m mems_accel.pipeline.report paper/report.md --template paper/template.typ \
+        --css paper/report.css --bibliography paper/references.bib \
+        --pdf paper/report.pdf --html paper/report.html
 """
 
 import argparse
+import os
 import re
 import subprocess
 import sys
@@ -25,15 +38,23 @@ import tempfile
 from dataclasses import dataclass, field
 from pathlib import Path
 
-from mems_accel.pipeline import paths
+from mems_accel.pipeline import guard, paths
 from mems_accel.pipeline.results import atomic_write, read_json
+from mems_accel.pipeline.steps import STEPS
 
 PLACEHOLDER = re.compile(r"\{\{(eq|num|ref|tab):([A-Za-z0-9_]+)\.([A-Za-z0-9_-]+)\}\}")
-FIGURE = re.compile(r"^!\[(?P<caption>.*)\]\((?P<path>[^)]+)\)\{#(?P<id>fig-[A-Za-z0-9_-]+)[^}]*\}\s*$")
+FIGURE = re.compile(r"^!\[(?P<caption>.*)\]\((?P<path>[^)]+)\)"
+                    r"\{#(?P<id>fig-[A-Za-z0-9_-]+)(?P<attrs>[^}]*)\}\s*$")
 EQUATION_LINE = re.compile(r"^\{\{eq:([A-Za-z0-9_]+)\.([A-Za-z0-9_]+)\}\}\s*$")
+TABLE_CAPTION = re.compile(r"^: (?P<caption>.*?)\s*\{#(?P<id>tbl-[A-Za-z0-9_-]+)\}\s*$")
+HEADING = re.compile(r"^(?P<level>#{1,6})\s+(?P<text>.*?)\s*(?:\{(?P<attrs>[^}]*)\})?\s*$")
+SQRT = re.compile(r"\\sqrt\s*(\{[^{}]*\}|[0-9A-Za-z])")
 LEFTOVER = re.compile(r"\{\{[^}]*\}\}")
+# A word as subscript (max, opt, res, cm): set upright, as a label rather than a product.
+WORD_SUBSCRIPT = re.compile(r"_\{([A-Za-z]{3,}|cm|eq)\}")
 # A script, style sheet or image fetched from elsewhere: the HTML must work offline.
 REMOTE = re.compile(r"""<(?:script|link|img)[^>]+(?:src|href)=["']https?:[^"']*|!\[[^\]]*\]\(https?:[^)]*""")
+REF_KINDS = {"fig": "fig", "tab": "tbl", "sec": "sec"}  # {{ref:KIND.ID}} -> anchor prefix
 
 
 class ReportError(RuntimeError):
@@ -47,7 +68,6 @@ class Resolver:
     results: Path = paths.RESULTS
     declared: frozenset = None  # the files the report's rule declares; None: any file
     _cache: dict = field(default_factory=dict)
-    numbers: dict = field(default_factory=dict)  # "nb.key" or "fig-id" -> its number
 
     def allowed(self, path):
         """Raise unless `path` is one of the declared inputs (when they are known)."""
@@ -68,66 +88,146 @@ class Resolver:
         return values[key]
 
 
+@dataclass(frozen=True)
+class Label:
+    """A numbered item of the report: what a reference prints, and the anchor it links to."""
+
+    text: str
+    anchor: str
+
+    def link(self):
+        return f"[{self.text}](#{self.anchor})"
+
+
+def _section_label(m, counters):
+    """Count the heading `m` in `counters` (one per level); its label if it has a #sec- id."""
+    attrs = (m["attrs"] or "").split()
+    if ".unnumbered" in attrs or "-" in attrs:
+        return None
+    level = len(m["level"])
+    del counters[level:]
+    counters.extend([0] * (level - len(counters)))
+    counters[level - 1] += 1
+    ident = next((a[1:] for a in attrs if a.startswith("#sec-")), None)
+    number = ".".join(map(str, counters))
+    return (ident, Label(f"Section {number}", ident)) if ident else None
+
+
 def _number_items(lines):
-    """Assign equation and figure numbers in order of appearance."""
-    numbers, n_eq, n_fig = {}, 0, 0
-    for line in lines:
+    """Label every equation, figure, table and section in order of appearance."""
+    labels, count, sections = {}, {"eq": 0, "fig": 0, "tbl": 0}, []
+    in_yaml = bool(lines) and lines[0].strip() == "---"
+    for i, line in enumerate(lines):
+        if in_yaml:
+            in_yaml = not (i > 0 and line.strip() in {"---", "..."})
+            continue
         if m := EQUATION_LINE.match(line):
-            n_eq += 1
-            numbers[f"{m[1]}.{m[2]}"] = f"({n_eq})"
+            count["eq"] += 1
+            labels[f"{m[1]}.{m[2]}"] = Label(f"({count['eq']})", f"eq-{m[1]}-{m[2]}")
         elif m := FIGURE.match(line):
-            n_fig += 1
-            numbers[m["id"]] = f"Figure {n_fig}"
-    return numbers
+            count["fig"] += 1
+            labels[m["id"]] = Label(f"Figure {count['fig']}", m["id"])
+        elif m := TABLE_CAPTION.match(line):
+            count["tbl"] += 1
+            labels[m["id"]] = Label(f"Table {count['tbl']}", m["id"])
+        elif (m := HEADING.match(line)) and (found := _section_label(m, sections)):
+            labels[found[0]] = found[1]
+    return labels
 
 
-def _equation_block(latex, label, number, target):
+def _latex(value):
+    """An equation's LaTeX: a list of lines is set over aligned lines."""
+    if isinstance(value, str):
+        return value
+    return r"\begin{aligned}" + r" \\ ".join(value) + r"\end{aligned}"
+
+
+def _equation_block(latex, label, target):
     if target == "html":
-        eqno = f'`<span class="eqno">{number}</span>`{{=html}}'
-        return f"::: {{#eq-{label} .equation}}\n$${latex}$$ {eqno}\n:::"
-    return f"$${latex}$$"  # Typst numbers display equations itself, in the same order
+        eqno = f'`<span class="eqno">{label.text}</span>`{{=html}}'
+        return f"::: {{#{label.anchor} .equation}}\n$${latex}$$ {eqno}\n:::"
+    # Typst numbers display equations itself, in the same order; the block carries the label.
+    return f"::: {{#{label.anchor}}}\n$${latex}$$\n:::"
 
 
-def _figure_line(m, numbers, resolver):
+def figure_steps():
+    """Figure file name -> the step that draws it (from the step registry)."""
+    return {path.name: step for step in STEPS.values() for path in step.figures().values()}
+
+
+def provenance(figure):
+    """The sentence naming the notebook that drew `figure`, linked to its executed HTML."""
+    step = figure_steps().get(Path(figure).name)
+    if step is None:
+        raise ReportError(f"no step of the registry draws {figure}")
+    html = Path(os.path.relpath(step.html, paths.REPORT_HTML.parent)).as_posix()
+    return f"Drawn by [`{step.notebook.as_posix()}`]({html})."
+
+
+def _figure_line(m, labels, resolver, alt):
     path = Path(m["path"]).resolve()
     resolver.allowed(path)
     if not path.exists():
         raise ReportError(f"figure {m['path']} ({m['id']}) does not exist")
-    return f"![**{numbers[m['id']]}.** {m['caption']}]({path}){{#{m['id']}}}"
+    caption = f"**{labels[m['id']].text}.** {m['caption']} {provenance(m['path'])}"
+    alt_text = alt.get(m["id"], "").replace('"', "'")
+    return f'![{caption}]({path}){{#{m["id"]}{m["attrs"]} alt="{alt_text}"}}'
+
+
+def _table_caption(m, labels):
+    return f": **{labels[m['id']].text}.** {m['caption']} {{#{m['id']}}}"
 
 
 def resolve(text, target, resolver=None):
     """Fill every placeholder of `text` for `target` ("typst" or "html")."""
     resolver = resolver or Resolver()
     lines = text.splitlines()
-    numbers = _number_items(lines)
+    labels = _number_items(lines)
+    lines = [PLACEHOLDER.sub(lambda p: _inline(p, labels, resolver), line)
+             if not EQUATION_LINE.match(line) else line for line in lines]
+    alt = alt_texts(lines)
     out = []
     for line in lines:
         if m := EQUATION_LINE.match(line):
-            latex = resolver.lookup("eq", m[1], m[2])
-            out.append(_equation_block(latex, f"{m[1]}-{m[2]}", numbers[f"{m[1]}.{m[2]}"], target))
+            latex = _latex(resolver.lookup("eq", m[1], m[2]))
+            out.append(_equation_block(latex, labels[f"{m[1]}.{m[2]}"], target))
+        elif m := FIGURE.match(line):
+            out.append(_figure_line(m, labels, resolver, alt))
+        elif m := TABLE_CAPTION.match(line):
+            out.append(_table_caption(m, labels))
         else:
-            line = PLACEHOLDER.sub(lambda p: _inline(p, numbers, resolver), line)
-            m = FIGURE.match(line)
-            out.append(_figure_line(m, numbers, resolver) if m else line)
-    resolved = "\n".join(out) + "\n"
+            out.append(line)
+    resolved = WORD_SUBSCRIPT.sub(r"_{\\mathrm{\1}}", "\n".join(out) + "\n")
     if leftover := LEFTOVER.findall(resolved):
         raise ReportError(f"unresolved placeholders: {sorted(set(leftover))}")
     return resolved
 
 
-def _inline(p, numbers, resolver):
+def alt_texts(lines):
+    """Each figure's caption as plain text (math in Unicode), for the image's alt text."""
+    captions = {m["id"]: m["caption"] for m in map(FIGURE.match, lines) if m}
+    if not captions:
+        return {}
+    # Pandoc's plain text has no square root: write it as the sign, which it keeps.
+    text = "\n\n".join(SQRT.sub(r"√{\1}", WORD_SUBSCRIPT.sub(r"_{\\mathrm{\1}}", c))
+                       for c in captions.values())
+    plain = pandoc(["-f", "markdown", "-t", "plain", "--wrap=none"], text)
+    texts = [" ".join(t.split()) for t in plain.strip().split("\n\n")]
+    if len(texts) != len(captions):
+        raise ReportError("a figure caption spans paragraphs; it must be one paragraph")
+    return dict(zip(captions, texts))
+
+
+def _inline(p, labels, resolver):
     kind, notebook, key = p.groups()
     if kind == "ref":
-        ident = f"{notebook}.{key}"
-        if ident in numbers:
-            return numbers[ident]
-        fig = f"fig-{key}" if notebook == "fig" else None
-        if fig in numbers:
-            return numbers[fig]
-        raise ReportError(f"{{{{ref:{ident}}}}} names no equation or figure of the report")
+        ident = f"{REF_KINDS[notebook]}-{key}" if notebook in REF_KINDS else f"{notebook}.{key}"
+        if ident in labels:
+            return labels[ident].link()
+        raise ReportError(f"{{{{ref:{notebook}.{key}}}}} names no equation, figure, table or "
+                          "section of the report")
     if kind == "eq":
-        return "$" + resolver.lookup("eq", notebook, key) + "$"
+        return "$" + _latex(resolver.lookup("eq", notebook, key)) + "$"
     return str(resolver.lookup(kind, notebook, key))
 
 
@@ -142,26 +242,37 @@ def pandoc(args, text, cwd=None):
     return proc.stdout
 
 
-def render_pdf(markdown, pdf, template):
-    """Markdown → Typst (pandoc) → PDF (typst), with no system fonts and no date."""
+def _citeproc(bibliography):
+    if bibliography is None:
+        return []
+    csl = Path(bibliography).with_suffix(".csl")
+    return ["--citeproc", f"--bibliography={Path(bibliography).resolve()}",
+            *([f"--csl={csl.resolve()}"] if csl.exists() else []),
+            "--metadata=link-citations:true"]
+
+
+def render_pdf(markdown, template, bibliography=None):
+    """Markdown → Typst (pandoc) → PDF bytes (typst), with no system fonts and no date."""
     import typst
 
-    source = pandoc(["-f", "markdown", "-t", "typst", "--standalone", f"--template={template}"], markdown)
+    source = pandoc(["-f", "markdown", "-t", "typst", "--standalone", f"--template={template}",
+                     *_citeproc(bibliography)], markdown)
     with tempfile.TemporaryDirectory() as tmp:
         typ = Path(tmp) / "report.typ"
         typ.write_text(source)
-        data = typst.compile(str(typ), root="/", ignore_system_fonts=True)
-    atomic_write(pdf, data)
+        return typst.compile(str(typ), root="/", ignore_system_fonts=True)
 
 
-def render_html(markdown, html, css, title="report", resource_dir=None):
-    """Markdown → one self-contained HTML file: MathML for math, images embedded."""
+def render_html(markdown, css, bibliography=None, resource_dir=None, where="the HTML"):
+    """Markdown → one self-contained HTML page: numbered sections, contents, MathML, images
+    embedded; nothing fetched from the network."""
     args = ["-f", "markdown", "-t", "html5", "--standalone", "--mathml", "--embed-resources",
-            f"--css={Path(css).resolve()}", f"--metadata=pagetitle:{title}"]
-    _offline(markdown, html)  # before pandoc, which would try to fetch it
+            "--number-sections", "--toc", "--toc-depth=2", "--metadata=toc-title:Contents",
+            f"--css={Path(css).resolve()}", *_citeproc(bibliography)]
+    _offline(markdown, where)  # before pandoc, which would try to fetch it
     page = pandoc(args, markdown, cwd=resource_dir)
-    _offline(page, html)
-    atomic_write(html, page)
+    _offline(page, where)
+    return page
 
 
 def _offline(text, html):
@@ -169,18 +280,28 @@ def _offline(text, html):
         raise ReportError(f"{html} would load a resource from the network: {found[0]}")
 
 
-def build(source, pdf, html, template, css, results=None, captions=()):
-    """Resolve `source` for both targets and write `pdf`, `html` and the figure `captions`.
+def build(source, pdf, html, template, css, results=None, captions=(), bibliography=None,
+          guarded=True):
+    """Resolve `source` for both targets, check both renderings with the guard, then write
+    `pdf`, `html` and the figure `captions`.
 
     `results` are the files the report may read (its rule's inputs); None allows any.
+    With `guarded` false the guard's findings are printed and the outputs written anyway
+    (for looking at a draft; the workflow never does this).
     """
     text = Path(source).read_text()
     declared = None if results is None else frozenset(Path(r).resolve() for r in results)
     resolver = Resolver(declared=declared)
-    typst_md = resolve(text, "typst", resolver)
-    html_md = resolve(text, "html", resolver)
-    render_pdf(typst_md, pdf, template)
-    render_html(html_md, html, css)
+    pdf_bytes = render_pdf(resolve(text, "typst", resolver), template, bibliography)
+    page = render_html(resolve(text, "html", resolver), css, bibliography, where=html)
+    try:
+        guard.check(pdf=pdf_bytes, html=page)
+    except guard.GuardError as err:
+        if guarded:
+            raise ReportError(str(err)) from None
+        print(f"warning: {err}", file=sys.stderr)
+    atomic_write(pdf, pdf_bytes)
+    atomic_write(html, page)
     write_captions(text, resolver, captions)
 
 
@@ -198,13 +319,17 @@ def main(argv=None):
     parser.add_argument("source")
     parser.add_argument("--template", required=True, help="the Typst template of the PDF")
     parser.add_argument("--css", required=True, help="the style sheet of the HTML")
+    parser.add_argument("--bibliography", help="the BibTeX file cited (a .csl beside it: style)")
     parser.add_argument("--results", nargs="*", help="the files the report may read")
     parser.add_argument("--pdf", required=True)
     parser.add_argument("--html", required=True)
     parser.add_argument("--captions", nargs="*", default=[], help="figure captions to write (.rst)")
+    parser.add_argument("--draft", action="store_true",
+                        help="write the outputs despite the guard's findings (printed)")
     args = parser.parse_args(argv)
     try:
-        build(args.source, args.pdf, args.html, args.template, args.css, args.results, args.captions)
+        build(args.source, args.pdf, args.html, args.template, args.css, args.results,
+              args.captions, args.bibliography, guarded=not args.draft)
     except ReportError as err:
         print(f"error: {err}", file=sys.stderr)
         return 1
