@@ -25,6 +25,7 @@ from mems_accel import linearity
 from mems_accel.figures import style
 from mems_accel.derivation import linearity as derivation
 from mems_accel.pipeline.results import fixed, sci, write_json
+from mems_accel.pipeline.tables import Column, decimals, markdown_table, percent, significant, text
 
 sa, p = params["single_axis"], params["linearity"]
 seed_omega0 = [float(np.sqrt(k / sa["m"])) for k in sa["k"]]  # ω₀ = √(k/m) [rad/s]
@@ -64,21 +65,20 @@ with open(outputs["comparison"], "w", newline="") as fh:
     writer.writerows(rows + wide)
 
 
-def percent(x):
-    return "n/a" if not np.isfinite(x) else f"{100 * x:+.2f} %"
-
-
-def series_cell(row):
-    return f"{row['gamma_max_series']:.4g}" if row["series_applicable"] else "n/a"
-
-
-header = ("| $\\omega_0$ | $\\lambda$ | $E$ | exact $\\gamma_{max}$ | side | series | error "
-          "| $\\omega_0\\sqrt{E}$ | error |\n|---:|---:|---:|---:|:-:|---:|---:|---:|---:|")
-body = "\n".join(
-    f"| {r['omega0']:g} | {r['lam']:g} | {r['E']:g} | {r['gamma_max_exact']:.4g} | ${r['side']}$ "
-    f"| {series_cell(r)} | {percent(r['rel_err_series'])} | {r['gamma_max_small_damping']:.4g} "
-    f"| {percent(r['rel_err_small_damping'])} |" for r in rows)
-print(header + "\n" + body)
+seed_columns = [
+    Column("$\\omega_0$", "rad/s", significant(2)), Column("$\\lambda$", "1/s", significant(2)),
+    Column("$E$", "", significant(1)), Column("exact $\\gamma_{max}$", "rad/s", significant(4)),
+    Column("side", "", text, align="center"),
+    Column("series bound", "rad/s", significant(4)),
+    Column("error of the series bound", "%", percent(2)),
+    Column("$\\omega_0\\sqrt{E}$", "rad/s", significant(4)),
+    Column("error of $\\omega_0\\sqrt{E}$", "%", percent(2)),
+]
+seed_table = markdown_table(seed_columns, [
+    (r["omega0"], r["lam"], r["E"], r["gamma_max_exact"], f"${r['side']}$",
+     r["gamma_max_series"] if r["series_applicable"] else None, r["rel_err_series"],
+     r["gamma_max_small_damping"], r["rel_err_small_damping"]) for r in rows])
+print(seed_table)
 
 # %% [markdown]
 # ## Relative error of the approximations against damping
@@ -127,11 +127,12 @@ fig.tight_layout()
 style.savefig(fig, outputs["gamma_max_map"])
 
 optimal = {E: linearity.optimal_damping_ratio(E) for E in p["E"]}
-opt_rows = "\n".join(
-    f"| {E:g} | {o.zeta:.4f} | {o.gamma_max_over_omega0:.4f} | {o.gamma_max_over_omega0_butterworth:.4f} "
-    f"| {np.sqrt(E):.4f} |" for E, o in optimal.items())
-opt_table = ("| $E$ | $\\zeta_{opt}$ | $\\gamma_{max}/\\omega_0$ at $\\zeta_{opt}$ "
-             "| at $\\zeta = 1/\\sqrt2$ | $\\sqrt{E}$ |\n|---:|---:|---:|---:|---:|\n" + opt_rows)
+opt_table = markdown_table(
+    [Column("$E$", "", significant(1)), Column("$\\zeta_{opt}$", "", decimals(4)),
+     Column("$\\gamma_{max}/\\omega_0$ at $\\zeta_{opt}$", "", decimals(4)),
+     Column("at $\\zeta = 1/\\sqrt2$", "", decimals(4)), Column("$\\sqrt{E}$", "", decimals(4))],
+    [(E, o.zeta, o.gamma_max_over_omega0, o.gamma_max_over_omega0_butterworth, np.sqrt(E))
+     for E, o in optimal.items()])
 print(opt_table)
 
 # %% [markdown]
@@ -153,7 +154,7 @@ trend = ", ".join(f"{r['gamma_max_exact']:.3g}" for r in stiff)
 trend_lams = ", ".join(f"{r['lam']:g}" for r in stiff)
 no_series = sorted({(r["omega0"], r["lam"]) for r in rows if not r["series_applicable"]})
 write_json(outputs["equations"], equations)
-write_json(outputs["tables"], {"seed_cases": header + "\n" + body, "optimal_damping": opt_table})
+write_json(outputs["tables"], {"seed_cases": seed_table, "optimal_damping": opt_table})
 write_json(outputs["errata"], {"errata": errata, "checks": symbolic})
 write_json(outputs["numbers"], {
     "n_verified": str(n_verified),

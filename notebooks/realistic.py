@@ -18,6 +18,7 @@ import numpy as np
 from mems_accel import linearity
 from mems_accel.figures import style
 from mems_accel.pipeline.results import fixed, sci, write_json
+from mems_accel.pipeline.tables import Column, decimals, markdown_table, significant, text
 
 p = params["realistic"]
 omega0 = 2 * np.pi * p["f_res_hz"]  # ω₀ [rad/s]
@@ -31,9 +32,12 @@ for zeta in p["zeta"]:
     for E in p["E"]:
         gmax, side = linearity.gamma_max_exact(omega0, zeta * omega0, E, return_side=True)
         rows.append((zeta, E, gmax / (2 * np.pi), linearity.SIDE_LABELS[side]))
-head = "| $\\zeta$ | $E$ | linear up to [kHz] | fraction of $f_{res}$ | side |\n|---:|---:|---:|---:|:-:|"
-body = "\n".join(f"| {z:g} | {E:g} | {f / 1e3:.2f} | {f / p['f_res_hz']:.3f} | ${s}$ |" for z, E, f, s in rows)
-print(head + "\n" + body)
+linear_range = markdown_table(
+    [Column("$\\zeta$", "", significant(2)), Column("$E$", "", significant(1)),
+     Column("linear up to", "kHz", significant(3)), Column("fraction of $f_{res}$", "", decimals(3)),
+     Column("side", "", text, align="center")],
+    [(z, E, f / 1e3, f / p["f_res_hz"], f"${s}$") for z, E, f, s in rows])
+print(linear_range)
 
 # %%
 f = np.linspace(1.0, 1.5 * p["f_res_hz"], 3000)
@@ -53,7 +57,7 @@ style.savefig(fig, outputs["realistic_linear_range"])
 
 # %%
 best = max(rows, key=lambda r: r[2] if r[1] == p["E"][0] else 0)
-write_json(outputs["tables"], {"linear_range": head + "\n" + body})
+write_json(outputs["tables"], {"linear_range": linear_range})
 write_json(outputs["numbers"], {
     "device": p["device"], "source": p["source"],
     "f_res_khz": f"{p['f_res_hz'] / 1e3:g}", "bandwidth_khz": f"{p['bandwidth_hz'] / 1e3:g}",

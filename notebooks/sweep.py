@@ -22,6 +22,7 @@ from mems_accel import linearity
 from mems_accel.pipeline import paths
 from mems_accel.figures import style
 from mems_accel.pipeline.results import fixed, read_json, write_json
+from mems_accel.pipeline.tables import Column, decimals, markdown_table, percent, significant
 
 spec = params["sweep"]
 points = [read_json(path) for path in inputs["points"]]  # one file per grid point
@@ -45,22 +46,15 @@ style.savefig(fig, outputs["dual_axis_gamma_max"])
 
 
 # %%
-def cell(x, digits=3):
-    return "beyond scan" if x is None else f"{x:.{digits}g}"
-
-
-def percent(x):
-    return "n/a" if x is None else f"{100 * x:+.1f} %"
-
-
-head = ("| $k$ [N/m] | $c$ [N s/m] | $\\zeta$ | $\\gamma_{max}$ dual [rad/s] | single axis [rad/s] "
-        "| difference |\n|---:|---:|---:|---:|---:|---:|")
-body = "\n".join(
-    f"| {p['k']:g} | {p['c']:g} | {p['zeta']:.3f} | {cell(p['gamma_max_dual'])} | {p['gamma_max_single']:.3g} "
-    f"| {percent(p['relative_difference'])} |"
-    for p in points)
+grid_table = markdown_table(
+    [Column("$k$", "N/m", significant(3)), Column("$c$", "N s/m", significant(3)),
+     Column("$\\zeta$", "", decimals(3)), Column("dual-axis $\\gamma_{max}$", "rad/s", significant(3)),
+     Column("single-axis $\\gamma_{max}$", "rad/s", significant(3)),
+     Column("difference", "%", percent(1))],
+    [(p["k"], p["c"], p["zeta"], p["gamma_max_dual"], p["gamma_max_single"],
+      p["relative_difference"]) for p in points])
 diffs = [abs(p["relative_difference"]) for p in points if p["relative_difference"] is not None]
-write_json(outputs["tables"], {"grid": head + "\n" + body})
+write_json(outputs["tables"], {"grid": grid_table})
 write_json(outputs["numbers"], {
     "n_points": str(len(points)), "E": f"{spec['E']:g}",
     "max_difference": f"{100 * max(diffs):.1f} %", "min_difference": f"{100 * min(diffs):.1f} %",

@@ -584,6 +584,16 @@ def seed_errata():
     ]
 
 
+def _ell_lines(delta):
+    """The spring length over aligned lines (one line overflows the page): ``ℓ_j`` as the
+    norm of the components of `delta` (2×1, α_j − β_j), each on a line of its own."""
+    dx, dy = sm.symbols(r"\Delta{}x_j \Delta{}y_j")
+    return [r"\ell_j &= \left\| \underline{\alpha}_j - \underline{\beta}_j \right\| = "
+            + sm.latex(sm.sqrt(dx ** 2 + dy ** 2)) + ",",
+            latex(dx) + " &= " + latex(delta[0]) + ",",
+            latex(dy) + " &= " + latex(delta[1])]
+
+
 def report_equations():
     """LaTeX of the dual-axis equations the report prints, keyed by name.
 
@@ -609,8 +619,7 @@ def report_equations():
         "alpha": r"\underline{\alpha}_j = " + latex(alpha_j),
         "beta": r"\underline{\beta}_j = " + latex(beta_j),
         "psi": r"\psi_j \in \left\{" + ", ".join(sm.latex(p) for p in PSI) + r"\right\}",
-        "ell": r"\ell_j = \left\| \underline{\alpha}_j - \underline{\beta}_j \right\| = "
-        + latex(sm.sqrt((alpha_j - beta_j).dot(alpha_j - beta_j))),
+        "ell": _ell_lines(alpha_j - beta_j),
         "kinetic": "T = " + latex(sm.expand(d_.T)),
         "potential": r"U = \frac{1}{2}\sum_{j=1}^{4} " + sm.latex(k_j * (ell_j.func(sm.Symbol("")) - ELL0) ** 2)
         .replace(r"{\left( \right)}", ""),

@@ -30,16 +30,20 @@ def read_json(path):
     return json.loads(Path(path).read_text())
 
 
+PLAIN_EXPONENTS = range(-2, 4)  # 0.01 to 9999 read better without a power of ten
+
+
 def sci(x, digits=2):
-    """`x` in LaTeX scientific notation with `digits` significant figures, e.g. 3.0\\times10^{-9}."""
+    """`x` with `digits` significant figures, as LaTeX: plain for moderate magnitudes
+    (6.96e1 -> ``69.6``), scientific otherwise (3e-9 -> ``3.0\\times10^{-9}``)."""
     if x == 0 or not math.isfinite(x):
         return f"{x:g}"
     exponent = math.floor(math.log10(abs(x)))
     mantissa = round(x / 10**exponent, digits - 1)
     if abs(mantissa) >= 10:
         mantissa, exponent = mantissa / 10, exponent + 1
-    if exponent == 0:
-        return f"{mantissa:.{digits - 1}f}"
+    if exponent in PLAIN_EXPONENTS:
+        return f"{mantissa * 10**exponent:.{max(digits - 1 - exponent, 0)}f}"
     return f"{mantissa:.{digits - 1}f}\\times10^{{{exponent}}}"
 
 
