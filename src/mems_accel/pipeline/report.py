@@ -263,16 +263,24 @@ def render_pdf(markdown, template, bibliography=None):
         return typst.compile(str(typ), root="/", ignore_system_fonts=True)
 
 
-def render_html(markdown, css, bibliography=None, resource_dir=None, where="the HTML"):
-    """Markdown → one self-contained HTML page: numbered sections, contents, MathML, images
-    embedded; nothing fetched from the network."""
+REPORT_HTML = ("--number-sections", "--toc", "--toc-depth=2", "--metadata=toc-title:Contents")
+
+
+def html_page(markdown, css, options=(), resource_dir=None, where="the HTML"):
+    """Markdown → one self-contained HTML page (text): MathML for math, images embedded,
+    nothing fetched from the network; `options` are further pandoc options."""
     args = ["-f", "markdown", "-t", "html5", "--standalone", "--mathml", "--embed-resources",
-            "--number-sections", "--toc", "--toc-depth=2", "--metadata=toc-title:Contents",
-            f"--css={Path(css).resolve()}", *_citeproc(bibliography)]
+            f"--css={Path(css).resolve()}", *options]
     _offline(markdown, where)  # before pandoc, which would try to fetch it
     page = pandoc(args, markdown, cwd=resource_dir)
     _offline(page, where)
     return page
+
+
+def render_html(markdown, html, css, title="report", resource_dir=None):
+    """Write `markdown` as the HTML page `html` titled `title` (an executed notebook's page)."""
+    options = (f"--metadata=pagetitle:{title}", "--metadata=lang:en")
+    atomic_write(html, html_page(markdown, css, options, resource_dir, where=html))
 
 
 def _offline(text, html):
@@ -293,7 +301,8 @@ def build(source, pdf, html, template, css, results=None, captions=(), bibliogra
     declared = None if results is None else frozenset(Path(r).resolve() for r in results)
     resolver = Resolver(declared=declared)
     pdf_bytes = render_pdf(resolve(text, "typst", resolver), template, bibliography)
-    page = render_html(resolve(text, "html", resolver), css, bibliography, where=html)
+    page = html_page(resolve(text, "html", resolver), css,
+                     (*REPORT_HTML, *_citeproc(bibliography)), where=html)
     try:
         guard.check(pdf=pdf_bytes, html=page)
     except guard.GuardError as err:

@@ -26,7 +26,8 @@ def significant(digits=3):
         exponent = math.floor(math.log10(abs(float(f"{x:.{digits - 1}e}"))))
         if not -3 <= exponent < 6:
             return f"${sci(x, digits)}$"
-        return f"{x:.{max(digits - 1 - exponent, 0)}f}"
+        places = digits - 1 - exponent
+        return f"{round(x, places):.{max(places, 0)}f}"
     return fmt
 
 
