@@ -70,7 +70,7 @@ seed_columns = [
     Column("$E$", "", significant(1)), Column("exact $\\gamma_{max}$", "rad/s", significant(4)),
     Column("side", "", text, align="center"),
     Column("series bound", "rad/s", significant(4)),
-    Column("error of the series bound", "%", percent(2)),
+    Column("series error", "%", percent(2)),
     Column("$\\omega_0\\sqrt{E}$", "rad/s", significant(4)),
     Column("error of $\\omega_0\\sqrt{E}$", "%", percent(2)),
 ]

@@ -15,7 +15,9 @@
 // Long tables (the errata) must be able to continue on the next page.
 #show figure.where(kind: table): set block(breakable: true)
 #show link: set text(fill: rgb("#1f4e9c"))
-// A long table (the errata) breaks between rows and repeats its header on every page.
+// A long table (the errata) breaks between rows, never inside one, and repeats its header
+// (pandoc writes it as table.header) on every page.
+#set table.cell(breakable: false)
 #show table.cell: set par(justify: false)
 #show table.cell: set text(hyphenate: true)
 

@@ -25,9 +25,38 @@ def results(tiny_build):
     return tiny_build.root / "results"
 
 
-def test_every_section_is_there(html):
-    headings = [" ".join(h.split()) for h in re.findall(r'<h1 id="[^"]*">(.*?)</h1>', html, re.S)]
+def test_every_section_is_there_numbered_as_in_the_pdf(html):
+    found = re.findall(r'<h1([^>]*)>(.*?)</h1>', html, re.S)[1:]  # after the title
+    headings = [" ".join(re.sub(r"<span[^>]*>\d+</span>", "", h).split()) for _, h in found]
     assert headings == SECTIONS
+    numbers = [re.search(r'data-number="(\d+)"', a) for a, _ in found]
+    assert [int(n[1]) for n in numbers[:-1]] == list(range(1, len(SECTIONS)))
+    assert numbers[-1] is None  # the references are not numbered
+
+
+def test_the_page_has_a_title_a_language_and_contents(html):
+    assert re.search(r'<html[^>]* lang="en"', html)
+    assert "<title>Mechanical models of planar single- and dual-axis MEMS accelerometers</title>" in html
+    assert '<nav id="TOC"' in html and 'name="viewport"' in html
+    assert "prefers-color-scheme: dark" in html
+
+
+def test_every_figure_has_alt_text_and_every_table_a_caption(html):
+    for img in re.findall(r"<img[^>]*>", html):
+        alt = re.search(r'alt="([^"]{20,})"', img)
+        assert alt and "\\" not in alt[1] and "$" not in alt[1], img[:200]
+    tables = re.findall(r"<table[^>]*>(.*?)</table>", html, re.S)
+    assert tables and all(re.match(r"\s*<caption><strong>Table \d+\.</strong>", t) for t in tables)
+
+
+def test_references_are_links_to_their_targets(html):
+    links = re.findall(r'<a href="#((?:fig|tbl|eq|sec)-[^"]+)">(Figure \d+|Table \d+|\(\d+\)|Section [\d.]+)</a>',
+                       html)
+    kinds = {target.split("-")[0] for target, _ in links}
+    assert {"fig", "tbl", "eq"} <= kinds
+    for target, _ in links:
+        assert f'id="{target}"' in html, target
+    assert re.search(r'role="doc-biblioref"', html) and 'id="ref-landau1976"' in html
 
 
 def test_no_placeholder_survives(html, tiny_build, monkeypatch):
@@ -52,7 +81,8 @@ def test_every_figure_is_embedded_and_numbered(html):
     for n, fig in enumerate(figures, start=1):
         assert 'src="data:image/png;base64,' in fig
         assert f"Figure {n}." in fig
-        assert "notebooks/" in fig  # each caption names the notebook that drew it
+        # each caption names the notebook that drew it, linked to its executed HTML
+        assert re.search(r'Drawn by <a href="\.\./results/notebooks/\w+\.html"><code>notebooks/', fig)
 
 
 def test_equations_are_numbered_in_order(html):
@@ -68,5 +98,5 @@ def test_errata_rows_each_tie_to_a_check_that_passed(html, results):
     ran = {c["name"]: c["passed"] for c in single["checks"]}
     for row in single["errata"]:
         assert ran[row["check"]], row["id"]
-    table = html[html.index('id="errata"'):]
+    table = html[html.index('id="tbl-errata"'):]
     assert len(re.findall(r"<tr", table.split("</table>")[0])) == len(errata) + 1  # + header

@@ -67,7 +67,7 @@ class Column:
         if not self.unit:
             return self.header
         unit = "".join(NO_BREAK.get(ch, ch) for ch in self.unit)
-        return f"{self.header}\u00a0[{unit}]"
+        return f"{self.header} [{unit}]"  # may break before the unit, never inside it
 
     def rule(self):
         dashes = "-" * max(self.width, 3)
