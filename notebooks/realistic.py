@@ -34,7 +34,8 @@ for zeta in p["zeta"]:
         rows.append((zeta, E, gmax / (2 * np.pi), linearity.SIDE_LABELS[side]))
 linear_range = markdown_table(
     [Column("$\\zeta$", "", significant(2)), Column("$E$", "", significant(1)),
-     Column("linear up to", "kHz", significant(3)), Column("fraction of $f_{res}$", "", decimals(3)),
+     Column("linear up to", "kHz", significant(3)),
+     Column("fraction of $f_{res}$", "", decimals(3)),
      Column("side", "", text, align="center")],
     [(z, E, f / 1e3, f / p["f_res_hz"], f"${s}$") for z, E, f, s in rows])
 print(linear_range)

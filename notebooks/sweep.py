@@ -48,7 +48,8 @@ style.savefig(fig, outputs["dual_axis_gamma_max"])
 # %%
 grid_table = markdown_table(
     [Column("$k$", "N/m", significant(3)), Column("$c$", "N s/m", significant(3)),
-     Column("$\\zeta$", "", decimals(3)), Column("dual-axis $\\gamma_{max}$", "rad/s", significant(3)),
+     Column("$\\zeta$", "", decimals(3)),
+     Column("dual-axis $\\gamma_{max}$", "rad/s", significant(3)),
      Column("single-axis $\\gamma_{max}$", "rad/s", significant(3)),
      Column("difference", "%", percent(1))],
     [(p["k"], p["c"], p["zeta"], p["gamma_max_dual"], p["gamma_max_single"],

@@ -13,8 +13,8 @@ def results(tmp_path, monkeypatch):
     monkeypatch.chdir(tmp_path)  # figures are named relative to the build folder
     nb = tmp_path / "results" / "nb"
     nb.mkdir(parents=True)
-    (nb / "equations.json").write_text(json.dumps({"eom": r"\ddot q + q = 0", "bad": r"\notacommand{x}",
-                                                   "long": ["a &= b,", "&= c"]}))
+    equations = {"eom": r"\ddot q + q = 0", "bad": r"\notacommand{x}", "long": ["a &= b,", "&= c"]}
+    (nb / "equations.json").write_text(json.dumps(equations))
     (nb / "numbers.json").write_text(json.dumps({"err": "$3\\times10^{-9}$"}))
     (tmp_path / "fig.png").write_bytes(b"\x89PNG\r\n\x1a\n")
     return report.Resolver(results=tmp_path / "results"), tmp_path
@@ -107,7 +107,8 @@ def test_the_build_writes_nothing_the_guard_rejects(tmp_path):
     source.write_text("---\ntitle: A title\n---\n\n# Part\n\nThe omega and q_1 leak here.\n")
     pdf, html = tmp_path / "r.pdf", tmp_path / "r.html"
     with pytest.raises(report.ReportError, match="spelled-out Greek letter") as err:
-        report.build(source, pdf, html, ROOT / "paper" / "template.typ", ROOT / "paper" / "report.css")
+        report.build(source, pdf, html, ROOT / "paper" / "template.typ",
+                     ROOT / "paper" / "report.css")
     assert "code identifier" in str(err.value) and "HTML" in str(err.value)
     assert not pdf.exists() and not html.exists()
 

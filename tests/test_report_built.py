@@ -50,8 +50,8 @@ def test_every_figure_has_alt_text_and_every_table_a_caption(html):
 
 
 def test_references_are_links_to_their_targets(html):
-    links = re.findall(r'<a href="#((?:fig|tbl|eq|sec)-[^"]+)">(Figure \d+|Table \d+|\(\d+\)|Section [\d.]+)</a>',
-                       html)
+    label = r"(Figure \d+|Table \d+|\(\d+\)|Section [\d.]+)"
+    links = re.findall(r'<a href="#((?:fig|tbl|eq|sec)-[^"]+)">' + label + "</a>", html)
     kinds = {target.split("-")[0] for target, _ in links}
     assert {"fig", "tbl", "eq"} <= kinds
     for target, _ in links:

@@ -189,7 +189,7 @@ def overprinted(all_glyphs, cell=12.0):
                 if j != i and _intersect(g.core(), all_glyphs[j].core()):
                     h = all_glyphs[j]
                     found.append(Finding(f"PDF page {g.page}", "glyphs printed over each other",
-                                         f"{h.char!s} over {g.char!s} at ({g.x0:.0f}, {g.y0:.0f}) pt"))
+                                         f"{h.char} over {g.char} at ({g.x0:.0f}, {g.y0:.0f}) pt"))
             grid.setdefault(key, []).append(i)
     return _unique(found)
 
