@@ -65,7 +65,7 @@ with open(outputs["comparison"], "w", newline="") as fh:
     writer.writerows(rows + wide)
 
 
-seed_columns = [
+source_columns = [
     Column("$\\omega_0$", "rad/s", significant(2)), Column("$\\lambda$", "1/s", significant(2)),
     Column("$E$", "", significant(1)), Column("exact $\\gamma_{max}$", "rad/s", significant(4)),
     Column("side", "", text, align="center"),
@@ -74,11 +74,11 @@ seed_columns = [
     Column("$\\omega_0\\sqrt{E}$", "rad/s", significant(4)),
     Column("error of $\\omega_0\\sqrt{E}$", "%", percent(2)),
 ]
-seed_table = markdown_table(seed_columns, [
+source_table = markdown_table(source_columns, [
     (r["omega0"], r["lam"], r["E"], r["gamma_max_exact"], f"${r['side']}$",
      r["gamma_max_series"] if r["series_applicable"] else None, r["rel_err_series"],
      r["gamma_max_small_damping"], r["rel_err_small_damping"]) for r in rows])
-print(seed_table)
+print(source_table)
 
 # %% [markdown]
 # ## Relative error of the approximations against damping
@@ -154,7 +154,7 @@ trend = ", ".join(f"{r['gamma_max_exact']:.3g}" for r in stiff)
 trend_lams = ", ".join(f"{r['lam']:g}" for r in stiff)
 no_series = sorted({(r["omega0"], r["lam"]) for r in rows if not r["series_applicable"]})
 write_json(outputs["equations"], equations)
-write_json(outputs["tables"], {"seed_cases": seed_table, "optimal_damping": opt_table})
+write_json(outputs["tables"], {"seed_cases": source_table, "optimal_damping": opt_table})
 write_json(outputs["errata"], {"errata": errata, "checks": symbolic})
 write_json(outputs["numbers"], {
     "n_verified": str(n_verified),

@@ -43,7 +43,7 @@ def test_a_clean_page_has_no_finding(tmp_path):
     ("and omega0 too", "spelled-out Greek letter"),
     ("check eom_without_fdot2 holds", "code identifier"),
     ("see single_axis.resonance() here", "dotted code path"),
-    ("see mems_accel.linearity.seed here", "dotted code path"),
+    ("see mems_accel.linearity.errata here", "dotted code path"),
 ])
 def test_each_text_rule_catches_its_leak(text, kind):
     assert kind in {f.kind for f in guard.text_findings(text, "test")}
