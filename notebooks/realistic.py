@@ -20,6 +20,7 @@ import numpy as np
 from mems_accel import linearity, noise, single_axis
 from mems_accel.figures import style
 from mems_accel.pipeline.results import fixed, sci, write_json
+from mems_accel.pipeline.tables import Column, decimals, markdown_table, significant, text
 
 p = params["realistic"]
 omega0 = 2 * np.pi * p["f_res_hz"]  # ω₀ [rad/s]
@@ -71,14 +72,17 @@ for zeta in [zeta_dev, *p["zeta"]]:
     for E in p["E"]:
         gmax, side = linearity.gamma_max_exact(omega0, zeta * omega0, E, return_side=True)
         rows.append((zeta, E, gmax / (2 * np.pi), linearity.SIDE_LABELS[side]))
-head = ("| $\\zeta$ | $E$ | linear up to [kHz] | fraction of $f_{\\mathrm{res}}$ | side "
-        "| noise density [$\\mu g/\\sqrt{\\mathrm{Hz}}$] | noise over the band [mg r.m.s.] |\n"
-        "|---:|---:|---:|---:|:-:|---:|---:|")
-body = "\n".join(
-    f"| {z:.3g}{' (device)' if z == zeta_dev else ''} | {E:g} | {f / 1e3:.2f} "
-    f"| {f / p['f_res_hz']:.3f} | ${s}$ | {density(z) * ug:.3g} | {density(z) * np.sqrt(f) * mg:.3g} |"
-    for z, E, f, s in rows)
-print(head + "\n" + body)
+ug_rthz = "µg/√Hz"
+linear_range = markdown_table(
+    [Column("$\\zeta$", "", text), Column("$E$", "", significant(1)),
+     Column("linear up to", "kHz", significant(3)),
+     Column("fraction of $f_\\mathrm{res}$", "", decimals(3)),
+     Column("side", "", text, align="center"),
+     Column("noise density", ug_rthz, significant(3)),
+     Column("noise over the band", "mg r.m.s.", significant(3))],
+    [(f"{z:.3g}" + (" (device)" if z == zeta_dev else ""), E, f / 1e3, f / p["f_res_hz"],
+      f"${s}$", density(z) * ug, density(z) * np.sqrt(f) * mg) for z, E, f, s in rows])
+print(linear_range)
 
 # %%
 f = np.linspace(1.0, 1.5 * p["f_res_hz"], 3000)
@@ -108,7 +112,7 @@ style.savefig(fig, outputs["realistic_linear_range"])
 # %%
 band = {E: f_ for z, E, f_, _ in rows if z == zeta_dev}
 best = max((r for r in rows if r[1] == p["E"][0] and r[0] != zeta_dev), key=lambda r: r[2])
-write_json(outputs["tables"], {"linear_range": head + "\n" + body})
+write_json(outputs["tables"], {"linear_range": linear_range})
 write_json(outputs["numbers"], {
     "device": p["device"], "source": p["source"],
     "f_res_khz": f"{p['f_res_hz'] / 1e3:g}", "bandwidth_khz": f"{p['bandwidth_hz'] / 1e3:g}",

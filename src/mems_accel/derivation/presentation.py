@@ -154,7 +154,8 @@ def _dual_geometry():
         "alpha": r"\underline{\alpha}_j = \underline{r}_\mathrm{cm} + " + scaled_mass,
         "beta": r"\underline{\beta}_j = " + latex(sm.Matrix([f, g])) + " + " + scaled_box,
         "psi": r"\psi_j \in \left\{" + ", ".join(latex(p) for p in da.PSI) + r"\right\}",
-        "ell": r"\ell_j = \left\| \underline{\alpha}_j - \underline{\beta}_j \right\| = " + ell,
+        # Two aligned lines: on one, the spring length would overflow the text block.
+        "ell": [r"\ell_j &= \left\| \underline{\alpha}_j - \underline{\beta}_j \right\|", "&= " + ell],
     }
 
 
