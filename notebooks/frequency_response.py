@@ -21,7 +21,9 @@ import sympy as sm
 from mems_accel import linearity, single_axis
 from mems_accel.derivation import linearity as derivation
 from mems_accel.figures import style
+from mems_accel.derivation import presentation
 from mems_accel.pipeline.results import fixed, write_json
+from mems_accel.pipeline.tables import Column, markdown_table, text
 
 p = params["frequency_response"]
 x = np.geomspace(p["x_min"], p["x_max"], p["n_x"])  # γ/ω₀; ω₀ = 1 rad/s without loss
@@ -110,7 +112,10 @@ table = ("| $\\zeta$ | $Q$ | peak gain [dB] | +3 dB at $\\gamma/\\omega_0$ | $\\
          "| $\\omega_0 t_s$ |\n|---:|---:|---:|---:|---:|---:|\n" + "\n".join(rows))
 print(table)
 write_json(outputs["equations"], equations)
-write_json(outputs["tables"], {"damping_ratios": table})
+nomenclature = markdown_table(
+    [Column("symbol", "", text), Column("meaning", "", text, align="left"),
+     Column("unit", "", text, align="left")], presentation.nomenclature())
+write_json(outputs["tables"], {"damping_ratios": table, "nomenclature": nomenclature})
 write_json(outputs["numbers"], {
     "tol_percent": f"{100 * tol:g} %", "E": f"{E:g}",
     "zeta_fastest": fixed(z_fast, 3), "omega0_ts_min": fixed(w_ts_min, 2),

@@ -239,3 +239,33 @@ def linearity():
     eqs = lin.latex()
     checked(sm.Mul(lin.omega0, sm.sqrt(lin.E), evaluate=False), lin.gamma_max_small_damping())
     return eqs
+
+
+def nomenclature():
+    """(symbol in LaTeX, meaning, unit) of every symbol the report uses, in reading order.
+
+    The symbols are the derivations' own, printed by SymPy, so the table and the equations
+    cannot disagree on notation.
+    """
+    zeta, Q = sm.symbols(r"zeta Q")
+    rows = [
+        (sa.m, "proof mass", "kg"), (sa.k, "spring constant (single axis)", "N/m"),
+        (sa.c, "damping constant", "N s/m"), (sa.h, "packaging width", "m"),
+        (sa.omega0, "natural frequency, $\\sqrt{k/m}$", "rad/s"),
+        (sa.lam, "damping coefficient, $c/(2m)$", "1/s"),
+        (zeta, "damping ratio, $\\lambda/\\omega_0$", "1"),
+        (Q, "quality factor, $1/(2\\zeta)$", "1"),
+        (sa.gamma, "forcing frequency", "rad/s"),
+        (sa.F, "amplitude of the sinusoidal packaging motion", "m"),
+        (sm.Symbol("A"), "steady-state amplitude of $q_1$; final position of $f_2$", "m"),
+        (lin.E, "linearity band of the reading", "1"),
+        (sm.Symbol(r"\gamma_\mathrm{max}"), "end of the linear range", "rad/s"),
+        (sm.Symbol("q_1"), "displacement of the proof mass from the packaging centre", "m"),
+        (sm.Symbol("f"), "packaging position (single axis; with $g$, dual axis)", "m"),
+        (da.k[0], "spring constant of spring $j$ (dual axis; $k_1$ shown)", "N/m"),
+        (da.d, "distance from the proof-mass centre to a vertex", "m"),
+        (da.Q[2], "rotation of the proof mass relative to the packaging", "rad"),
+        (sm.Symbol("theta"), "packaging orientation", "rad"),
+        (sm.Symbol(r"\omega_t"), "translational natural frequency, $\\sqrt{2k/m}$", "rad/s"),
+    ]
+    return [(f"${latex(symbol)}$", meaning, unit) for symbol, meaning, unit in rows]
