@@ -62,19 +62,9 @@ k_mean = float(np.mean(p["k"]))
 if np.ndim(p["k"]) == 0:  # equal springs: √(2k/m) twice and 0, as the matrices above say
     assert np.allclose(omega, [0.0, np.sqrt(2 * k_mean / p["m"]), np.sqrt(2 * k_mean / p["m"])])
 
-# %% [markdown]
-# ## The source report's printed equations against the derivation
-
-# %%
-errata = da.seed_errata()
-for e in errata:
-    print(f"{'ok  ' if e['passed'] else 'FAIL'} {e['id']}: {e['check']}")
-assert all(e["passed"] for e in errata), [e["id"] for e in errata if not e["passed"]]
-
 # %%
 codegen.save_dual_axis(outputs["numeric"])  # later steps load the generated code from here
 write_json(outputs["equations"], equations)
-write_json(outputs["errata"], {"errata": errata})
 write_json(outputs["numbers"], {
     "cross_check": f"${sci(max(worst, 1e-17))}$",
     "omega_translation": fixed(omega[-1], 3),

@@ -140,8 +140,6 @@ print(opt_table)
 # %%
 E_mid = p["E"][len(p["E"]) // 2]
 findings = linearity.damping_findings(E_mid)
-errata = linearity.seed_errata(E=E_mid)
-assert all(e["passed"] for e in errata), [e["id"] for e in errata if not e["passed"]]
 for key, value in findings.items():
     print(f"{key:>40}: {value}")
 
@@ -154,7 +152,6 @@ trend_lams = ", ".join(f"{r['lam']:g}" for r in stiff)
 no_series = sorted({(r["omega0"], r["lam"]) for r in rows if not r["series_applicable"]})
 write_json(outputs["equations"], equations)
 write_json(outputs["tables"], {"seed_cases": header + "\n" + body, "optimal_damping": opt_table})
-write_json(outputs["errata"], {"errata": errata, "checks": symbolic})
 write_json(outputs["numbers"], {
     "n_verified": str(n_verified),
     "trend_omega0": f"{max(seed_omega0):g}", "trend": trend, "trend_lams": trend_lams,

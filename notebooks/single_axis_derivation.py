@@ -47,7 +47,7 @@ for key in ("amplitude", "phase", "steady_state", "q_h_overdamped", "q_h_critica
 # %% [markdown]
 # ## Checks
 # Each claim is substituted back and its residual simplified; a claim holds when the
-# residual is zero (or, for the seed's misprints, when it is not).  A failed check stops the
+# residual is zero (or, for the source report's misprints, when it is not).  A failed check stops the
 # workflow here.
 
 # %%
@@ -58,9 +58,6 @@ failed = [row["name"] for row in checks if not row["passed"]]
 assert not failed, f"symbolic checks failed: {failed}"
 
 # %%
-errata = sa.seed_errata()
-known = {row["name"] for row in checks}
-assert all(e["check"] in known for e in errata), "every erratum must name a check that ran"
 write_json(outputs["equations"], equations)
-write_json(outputs["checks"], {"checks": checks, "errata": errata})
+write_json(outputs["checks"], {"checks": checks})
 write_json(outputs["numbers"], {"n_checks": str(len(checks))})

@@ -6,6 +6,7 @@ import numpy as np
 import pytest
 import sympy as sm
 
+from mems_accel.checks import claims_dual_axis
 from mems_accel.derivation import dual_axis as da
 
 REST_LENGTH = sm.Symbol("ell0", positive=True)
@@ -83,10 +84,15 @@ def test_rotation_potential_is_quartic():
     assert derivatives[3] == 24 * sum(ks) / sm.Integer(2) * (R * d / (2 * ell0)) ** 2
 
 
-def test_seed_vertex_forms_equal_derived_vertices():
-    seed_alpha, seed_beta = da._seed_vertex_forms()
+def test_source_vertex_forms_equal_derived_vertices():
+    # The source report's printed eqs. (16)–(19), relative to r_cm and to the packaging centre.
+    src_alpha, src_beta = claims_dual_axis.source_vertices()
+    to_derivation = {claims_dual_axis.theta: da.theta, claims_dual_axis.Q[2]: da.q[2]}
     der = da.derive()
-    for x, y in zip(seed_alpha + seed_beta, der.alpha + der.beta):
+    centre = sm.Matrix([da.f, da.g])
+    pairs = [(der.r_cm + a.subs(to_derivation), x) for a, x in zip(src_alpha, der.alpha)]
+    pairs += [(centre + b.subs(to_derivation), y) for b, y in zip(src_beta, der.beta)]
+    for x, y in pairs:
         assert sm.expand(sm.expand_trig(x - y)) == sm.zeros(2, 1)
 
 
@@ -104,27 +110,12 @@ def test_dissipation_is_quadratic_in_length_rates():
     assert sm.simplify(F - da.c * v**2) == 0
 
 
-@pytest.mark.slow  # ≈ 3 s of SymPy
-def test_seed_errata_all_pass_and_are_well_formed():
-    errata = da.seed_errata()
-    ids = [e["id"] for e in errata]
-    assert len(ids) == len(set(ids))
-    expected = {"eq20-d3", "eq20-square", "eq21", "eq13-14", "eq22", "eq17", "fig5", "omega0",
-                "theta"}
-    assert expected <= set(ids)
-    for e in errata:
-        assert set(e) == {"id", "equation", "seed", "corrected", "check", "passed"}
-        for key in ("equation", "seed", "corrected", "check"):
-            assert isinstance(e[key], str) and e[key], (e["id"], key)
-        assert e["passed"] is True, e["id"]
-    by_id = {e["id"]: e for e in errata}
-    assert r"\dot{\ell}_{j}" in by_id["eq21"]["corrected"]
-    assert "d^3" in by_id["eq20-d3"]["seed"] and "d^{2}" in by_id["eq20-d3"]["corrected"]
-
-
 def test_square_inertia_by_integration():
     # Homogeneous square of side a about its centre: m a²/6; half-diagonal d means a = √2 d.
-    assert sm.simplify(da._square_inertia(da.d) - da.m * (sm.sqrt(2) * da.d) ** 2 / 6) == 0
+    I = claims_dual_axis.square_inertia(claims_dual_axis.d)
+    assert sm.simplify(I - claims_dual_axis.m * (sm.sqrt(2) * claims_dual_axis.d) ** 2 / 6) == 0
+    # ... and it is the inertia the derivation uses.
+    assert sm.simplify(I.subs({claims_dual_axis.m: da.m, claims_dual_axis.d: da.d}) - da.INERTIA) == 0
 
 
 def test_generated_energy_and_lengths_at_rest():

@@ -185,15 +185,6 @@ def test_damping_findings_contradict_seed():
     assert f["omega0_slope_below"][0] < 0  # near ζ_opt, raising ω0 lowers γ_max
 
 
-def test_seed_errata():
-    errata = lin.seed_errata(0.05)
-    ids = [e["id"] for e in errata]
-    assert len(ids) == len(set(ids)) == 7
-    for e in errata:
-        assert set(e) == {"id", "equation", "seed", "corrected", "check", "passed"}
-        assert e["passed"], e["id"]
-
-
 # --- validation and the workflow's verify ------------------------------------------------
 
 

@@ -76,6 +76,8 @@ def test_equations_for_the_report_are_latex_strings():
     assert r"\lambda" in eqs["eom"] and "=" in eqs["eom"]
 
 
-def test_errata_name_checks_that_run(checks):
-    for erratum in sa.seed_errata():
-        assert checks[erratum["check"]]["passed"], erratum["id"]
+def test_checks_of_the_printed_forms_ran(checks):
+    # The comparisons with the source report's printed equations stay among the derivation's
+    # own checks (the errata compute theirs independently, in mems_accel.checks).
+    assert {"eom_without_fdot2", "q_h_eq25_as_printed", "lagrangian_has_U", "phase_range",
+            "eom_free_of_h"} <= set(checks)

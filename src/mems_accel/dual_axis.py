@@ -11,8 +11,8 @@ Packaging motions (seed §2.3.1, F = g0 = 1 m):
 
 * ``stationary``: f = g = θ = 0;
 * ``revolving``: f = F cos γt, g = g0 sin γt, θ = 0;
-* ``revolving_spinning``: as revolving, and θ = t/(2π) (the seed's "t/2π"; see
-  ``seed_errata()``, id ``theta``).
+* ``revolving_spinning``: as revolving, and θ = t/(2π) (the source report's "t/2π";
+  see the errata, id ``spin-rate``).
 """
 
 import functools

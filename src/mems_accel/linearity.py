@@ -396,48 +396,6 @@ def damping_findings(E, zeta=None):
     }
 
 
-def seed_errata(E=0.05):
-    """Seed errata on linearity: the symbolic items plus the exact-γ_max verdicts.
-
-    Parameters
-    ----------
-    E : float, optional
-        Tolerance at which the numeric verdicts are evaluated.
-
-    Returns
-    -------
-    list of dict
-        As :func:`mems_accel.derivation.linearity.seed_errata`, plus two numeric items.
-    """
-    from mems_accel.derivation import linearity as derivation  # SymPy only when asked
-
-    f = damping_findings(E)
-    z = f"{f['zeta_opt']:.4f}"
-    return derivation.seed_errata() + [
-        {
-            "id": "damping-lowers-gamma-max-exact",
-            "equation": "after 46; §5",
-            "seed": "increasing the damping reduces the operating range",
-            "corrected": f"at E = {E:g}, exact gamma_max rises with lambda for zeta < {z} "
-            f"(zeta_opt) and falls above it; the maximum is at zeta_opt",
-            "check": "sign of d ln gamma_max / d ln lambda from the exact roots, 400 zeta in "
-            "[1e-3, 1e3]",
-            "passed": f["increases_below_zeta_opt"] and f["decreases_above_zeta_opt"],
-        },
-        {
-            "id": "gamma-max-inverse-lambda-exact",
-            "equation": "after 46",
-            "seed": r"\gamma_{max} \propto 1/\lambda",
-            "corrected": "only asymptotically, for lambda >> omega0 (heavy over-damping), where "
-            "the seed's series does not apply",
-            "check": f"d ln gamma_max / d ln lambda spans {f['slope_below'][0]:.3g}.."
-            f"{f['slope_above'][1]:.3g}, reaching {f['slope_at_largest_zeta']:.4f} at zeta=1e3",
-            "passed": (not f["gamma_max_proportional_to_inverse_lambda"])
-            and abs(f["slope_at_largest_zeta"] + 1) < 1e-3,
-        },
-    ]
-
-
 # --- tables and maps for the report -------------------------------------------------------
 
 

@@ -1,54 +1,165 @@
-"""Gather the errata found by the derivations into one table for the report.
+"""The errata of the source report: one record type, its data and the tables for the report.
 
-Each derivation module lists the places where the source report prints something other than
-what its derivation gives, with the check that shows it.  The rows come in slightly
-different shapes; here they become one: where, what the source prints, the corrected form,
-how the pipeline shows it, and whether that check passed in this build.
+The prose (where, the verbatim quotation, the correction, the check's sentence) is data, in
+``errata.yaml`` beside this module.  Each entry names a function in a ``claims_*`` module of
+this package that computes what its sentences need; :func:`collect` runs them, fills the
+values in and records whether each check passed.  Entries whose check is the verbatim
+quotation alone (``compute: quotation``) are confirmed by the test suite, which finds every
+quotation in the source report's text.
 """
 
+import importlib
 import re
+from dataclasses import dataclass
+from pathlib import Path
 
-LATEX = re.compile(r"\\[A-Za-z]+")  # a control sequence: the field is LaTeX
-TEXT = re.compile(r"\\text\{([^{}]*)\}")
-SPACING = re.compile(r"^\s*(\\[ ,;:!]|\\q?quad)+|(\\[ ,;:!]|\\q?quad)+\s*$")  # spacing at a piece's ends
-MARKDOWN = re.compile(r"([\\*_{}\[\]<>|$#^~])")  # backticks stay: code spans are wanted
+import yaml
 
-
-def cell(text, math=True):
-    """A table cell: LaTeX (when `math` allows) as inline math, else text with Markdown escaped."""
-    text = " ".join(str(text).split())
-    if math and LATEX.search(text):
-        # Text inside math does not wrap in a table cell: let it out as ordinary text.
-        pieces = TEXT.split(text)  # math, text, math, text, ...
-        out = [f"${SPACING.sub('', p).strip()}$" if i % 2 == 0 else p.strip() for i, p in enumerate(pieces)]
-        return " ".join(p for p in out if p not in ("", "$$"))
-    parts = text.split("`")  # odd-numbered parts are code spans, left as they are
-    return "`".join(p if i % 2 else MARKDOWN.sub(r"\\\1", p) for i, p in enumerate(parts))
+DATA = Path(__file__).with_name("errata.yaml")
+CLASSES = ("error", "ambiguity", "typo")
+_VALUE = re.compile(r"\[\[(\w+)\]\]")
+_MATH = re.compile(r"(?<!\\)\$(.+?)(?<!\\)\$")  # inline math spans (no display math here)
+_MARKDOWN = re.compile(r"([\\*_\[\]<>|#^~`])")
 
 
-def _row(source, e, passed, how):
-    return {"source": source, "id": e["id"], "where": str(e["equation"]), "seed": e["seed"],
-            "corrected": e["corrected"], "how": how, "passed": bool(passed)}
+@dataclass(frozen=True)
+class Erratum:
+    """One place where the source report prints something other than what holds.
+
+    ``prints`` is Markdown: the verbatim quotation with its inline math, or LaTeX alone when
+    ``math`` is true.  ``correction`` and ``check`` are Markdown with inline math.  Remarks
+    use the same record with ``category`` "remark".
+    """
+
+    id: str
+    where: str
+    category: str  # error, ambiguity, typo, or remark
+    quote: str  # verbatim text of the source report
+    prints: str
+    math: bool
+    correction: str
+    check: str
+    passed: bool
+    computed: bool  # False when the verbatim quotation is the whole check
 
 
-def single_axis_rows(checks):
-    """Rows from the single-axis derivation; `checks` is its checks.json."""
-    passed = {c["name"]: c["passed"] for c in checks["checks"]}
-    claims = {c["name"]: c["claim"] for c in checks["checks"]}
-    return [_row("single_axis_derivation", e, passed[e["check"]],
-                 f"check `{e['check']}`: {claims[e['check']]}; {e['note']}") for e in checks["errata"]]
+def load(path=DATA):
+    """The raw data: ``{"source_parameters": ..., "errata": [...], "remarks": [...]}``."""
+    with open(path, encoding="utf-8") as fh:
+        return yaml.safe_load(fh)
 
 
-def listed_rows(source, errata):
-    """Rows from a notebook whose errata carry their own check text and verdict."""
-    return [_row(source, e, e["passed"], e["check"]) for e in errata["errata"]]
+def inputs(data, tolerances):
+    """The named arguments an entry's ``args`` may ask for.
+
+    Parameters
+    ----------
+    data : dict
+        As from :func:`load`.
+    tolerances : sequence of float
+        The report's linearity tolerances E; the middle one is ``tolerance``.
+    """
+    p = data["source_parameters"]
+    zetas = [(lam / (k / p["m"]) ** 0.5) for k in p["k"] for lam in p["lam"]]
+    return {"source_k": p["k"], "source_lam": p["lam"], "source_m": p["m"],
+            "source_zetas": zetas, "tolerances": list(tolerances),
+            "tolerance": sorted(tolerances)[len(tolerances) // 2]}
 
 
-def table(rows):
-    """The errata as a Markdown pipe table, numbered."""
-    # The dashes set the relative column widths pandoc passes on to the PDF.
-    head = ("| # | where | the source prints | corrected | how the pipeline shows it |\n"
-            "|--:|----|----------|----------|--------------|")
-    body = [f"| {i} | {cell(r['where'])} | {cell(r['seed'])} | {cell(r['corrected'])} | {cell(r['how'], math=False)} |"
-            for i, r in enumerate(rows, start=1)]
-    return "\n".join([head, *body])
+def _compute(entry, args):
+    if entry["compute"] == "quotation":
+        return {"passed": True}
+    module, name = entry["compute"].split(":")
+    function = getattr(importlib.import_module(f"mems_accel.checks.{module}"), name)
+    return function(*(args[a] for a in entry.get("args", [])))
+
+
+def _fill(text, values, entry_id):
+    def value(match):
+        if match[1] not in values:
+            raise KeyError(f"erratum {entry_id!r} uses [[{match[1]}]], not computed")
+        return str(values[match[1]])
+
+    return " ".join(_VALUE.sub(value, text).split())
+
+
+def record(entry, args, category=None):
+    """Run one entry's computation and return its :class:`Erratum`."""
+    values = _compute(entry, args)
+    category = category or entry["class"]
+    if category not in (*CLASSES, "remark"):
+        raise ValueError(f"erratum {entry['id']!r}: unknown class {category!r}")
+    return Erratum(
+        id=entry["id"], where=entry["where"], category=category,
+        quote=" ".join(entry["quote"].split()),
+        prints=" ".join(entry.get("prints", entry["quote"]).split()),
+        math=bool(entry.get("math", False)),
+        correction=_fill(entry["correction"], values, entry["id"]),
+        check=_fill(entry["check"], values, entry["id"]),
+        passed=bool(values["passed"]), computed=entry["compute"] != "quotation")
+
+
+def collect(tolerances, data=None):
+    """Every erratum and every remark, computed now.
+
+    Returns
+    -------
+    tuple of (list of Erratum, list of Erratum)
+        The errata and the remarks, in the data's order.
+    """
+    data = load() if data is None else data
+    args = inputs(data, tolerances)
+    errata = [record(e, args) for e in data["errata"]]
+    remarks = [record(e, args, category="remark") for e in data["remarks"]]
+    return errata, remarks
+
+
+def counts(errata):
+    """Number of errata in each class, as ``{"error": n, ...}``."""
+    return {c: sum(e.category == c for e in errata) for c in CLASSES}
+
+
+# --- Markdown for the report -----------------------------------------------------------------
+
+
+def _math(latex):
+    """Inline math for a pipe-table cell: a bare "|" would end the cell, so it becomes \\vert."""
+    latex = latex.replace(r"\|", r"\Vert ").replace("|", r"\vert ")
+    return f"${latex.strip()}$"
+
+
+def markdown(text):
+    """Markdown with inline math: text outside math escaped, math made safe for a table cell."""
+    out, end = [], 0
+    for m in _MATH.finditer(text):
+        out += [_escape(text[end:m.start()]), _math(m[1])]
+        end = m.end()
+    out.append(_escape(text[end:]))
+    return "".join(out)
+
+
+def _escape(text):
+    # A closing dollar followed by a digit does not close math in pandoc: keep them apart.
+    return _MARKDOWN.sub(r"\\\1", re.sub(r"^(\d)", r" \1", text))
+
+
+def _prints(e):
+    return _math(e.prints) if e.math else f"“{markdown(e.prints)}”"
+
+
+def table(errata):
+    """The errata as a Markdown pipe table (the dashes set the relative column widths)."""
+    head = ("| where (source) | the source prints | correction | class | check |\n"
+            "|--------|--------------|--------------|-----|----------------|")
+    rows = [f"| {markdown(e.where)} | {_prints(e)} | {markdown(e.correction)} | {e.category} "
+            f"| {markdown(e.check)} |" for e in errata]
+    return "\n".join([head, *rows])
+
+
+def remarks_table(remarks):
+    """The remarks (not errors) as a Markdown pipe table."""
+    head = ("| where (source) | the source prints | remark | check |\n"
+            "|--------|------------|----------------|--------------|")
+    rows = [f"| {markdown(e.where)} | {_prints(e)} | {markdown(e.correction)} "
+            f"| {markdown(e.check)} |" for e in remarks]
+    return "\n".join([head, *rows])

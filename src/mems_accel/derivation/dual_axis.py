@@ -1,4 +1,4 @@
-"""Dual-axis accelerometer (seed §2.3): Lagrangian derivation, errata and code generation.
+"""Dual-axis accelerometer (source report §2.3): Lagrangian derivation and code generation.
 
 The model: a homogeneous square proof mass (mass ``m``, centre-to-vertex distance ``d``) joined
 corner to corner by four linear spring-dampers (stiffness ``k_j``, damping ``c``, rest length
@@ -13,13 +13,12 @@ corner to corner by four linear spring-dampers (stiffness ``k_j``, damping ``c``
 the potential energy U (eq 15), the kinetic energy T (eq 9 in full), the Lagrangian, the Rayleigh
 dissipation function ``Σ c/2 ℓ̇_j²`` and the Euler–Lagrange equations with dissipation (eq 22,
 with partial derivatives), for general prescribed ``f, g, θ`` and ``k1..k4, c``.
-:func:`newton_euler` is an independent route to the same equations, :func:`seed_errata` checks
-what the seed prints against the derivation, and :func:`generate_numeric` turns the equations
-into NumPy/``math`` functions.  Everything expensive is cached: it runs once per process.
+:func:`newton_euler` is an independent route to the same equations, and
+:func:`generate_numeric` turns the equations into NumPy/``math`` functions.  The source report's
+misprints are checked in :mod:`mems_accel.checks.errata`.  Everything expensive is cached: it runs once per process.
 """
 
 import functools
-import math
 from dataclasses import dataclass
 
 import numpy as np
@@ -106,8 +105,8 @@ def vertices():
     """Vertices α_j of the proof mass and β_j of the packaging (seed eqs 16–19), j = 1..4.
 
     α_j sits at distance d from r_cm at angle θ + q3 + ψ_j, β_j at distance h/√2 from the
-    packaging centre at angle θ + ψ_j; spring j joins α_j to β_j.  (:func:`seed_errata` checks
-    that the seed's four printed forms equal these.)
+    packaging centre at angle θ + ψ_j; spring j joins α_j to β_j.  (The checks of the errata
+    show that the source report's four printed forms equal these.)
     """
     centre = sm.Matrix([f, g])
     alpha = tuple(position_of_centre() + d * _unit(theta + q[2] + psi) for psi in PSI)
@@ -329,259 +328,6 @@ def generate_numeric():
 
 # The namespaces generate_numeric() lambdifies each function for (see codegen.save).
 NUMERIC_NAMESPACES = {"mass_matrix": "numpy", "forcing": "math", "lengths": "numpy", "energy": "numpy"}
-
-
-# ---------------------------------------------------------------------------------------------
-# Errata of the seed
-# ---------------------------------------------------------------------------------------------
-
-# What the seed prints, verbatim (LaTeX) where it matters.
-_SEED = {
-    "eq20-d3": r"\frac{1}{2}\left(\dot{q}_3^2 + 2\dot{\theta}\dot{q}\right)\frac{m}{3}d^3",
-    "eq20-square": r"\frac{1}{2}\sum_{j=1}^4 k_j\left(\ell_j"
-    r" - \left(\frac{h}{\sqrt{2}} - d\right)\right)",
-    "eq21": r"\mathscr{F}_j = \frac{c}{2} \ell_j^2",
-    "eq13-14": r"\Omega_z^2 \to \dot{q}_3^2 + 2\dot{\theta}\dot{q}",
-    "eq22": r"\sum_{j=1}^4 \frac{d\mathcal{F}_j}{d\dot{q}_i}",
-    "eq17": r"\underline{\alpha}_{2} = \underline{r}_{cm} + d \begin{bmatrix}"
-    r" \cos(\pi/4 + (\theta + q_{3})) \\ \sin(\pi/4 + (\theta + q_{3})) \end{bmatrix}"
-    r" \text{ (printed twice, as (17) and (17))}",
-    "fig5": r"\text{a rigid, homogeneous square of diagonal length } d",
-    "omega0": r"\omega_0 = \sqrt{10}\ \text{Hz}",
-    "theta": r"\theta(t) = t/2\pi",
-}
-
-
-def _square_inertia(half_diagonal):
-    """I_zz about the centre of a homogeneous square of mass m, by integration over its area."""
-    x, y = sm.symbols("x y", real=True)
-    side = sm.sqrt(2) * half_diagonal
-    density = m / side**2
-    half = side / 2
-    return sm.integrate(density * (x**2 + y**2), (x, -half, half), (y, -half, half))
-
-
-def _el_of(T, U):
-    """Euler–Lagrange residuals of L = T − U (no dissipation), shape (3,)."""
-    return [T.diff(ui).diff(t) - (T - U).diff(qi) for qi, ui in zip(q, u)]
-
-
-def _erratum_inertia():
-    I_true = _square_inertia(d)
-    T_seed = (u[2] ** 2 + 2 * theta.diff(t) * u[2]) * m * d**3 / 3 / 2
-    T_ours = INERTIA * (theta.diff(t) + u[2]) ** 2 / 2
-    ok = sm.cancel(I_true - INERTIA) == 0 and sm.cancel(I_true - m * d**3 / 3) != 0
-    # With d³ the q3-equation would carry I = m d³/3: the two kinetic energies differ in ∂T/∂q̇3.
-    differs = sm.cancel(to_plain(T_seed.diff(u[2]) - T_ours.diff(u[2]))) != 0
-    return dict(
-        id="eq20-d3",
-        equation="(20)",
-        seed=_SEED["eq20-d3"],
-        corrected=latex(T_ours),
-        check=f"∫ over the square of half-diagonal d gives I = {I_true} (eq 12, eq 14), "
-        "not m d³/3 (which has units kg m³); eq 20 contradicts eq 14",
-        passed=bool(ok and differs),
-    )
-
-
-def _erratum_square():
-    der = derive()
-    j = sm.Symbol("j")
-    U_seed = sum(kj * (lj - ELL0) for kj, lj in zip(k, der.ell)) / 2
-    # The q1-equations of eq 15 and eq 20 differ only in ∂U/∂q1 (T is the same): compare that
-    # generalized spring force at q1 = 0.1 m, packaging at rest, seed parameters.
-    point = dict(zip(P, (10, 10, 10, 10, 1, 1, sm.Rational(3, 10), 0)))
-    point.update({Q[0]: sm.Rational(1, 10), Q[1]: 0, Q[2]: 0, **dict.fromkeys(R, 0)})
-    ours, seeds = (float(to_plain(U.diff(q[0])).xreplace(point)) for U in (der.U, U_seed))
-    return dict(
-        id="eq20-square",
-        equation="(20)",
-        seed=_SEED["eq20-square"],
-        corrected=latex(sm.Sum(sm.Indexed("k", j) * (sm.Indexed("ell", j) - ELL0) ** 2, (j, 1, 4))
-                        / 2),
-        check=f"eq 15 is right, eq 20 drops its square (a constant-tension potential). "
-        f"Spring term ∂U/∂q1 of the q1-equation at q1 = 0.1 m (k = 10, h = 1, d = 0.3, at rest): "
-        f"{ours:.6g} N from eq 15 vs {seeds:.6g} from eq 20 as printed",
-        passed=bool(abs(ours - seeds) > 1e-3 * abs(ours)),
-    )
-
-
-def _erratum_dissipation():
-    der = derive()
-    seed_F = [c * lj**2 / 2 for lj in der.ell]
-    ours_F = [c * lj.diff(t) ** 2 / 2 for lj in der.ell]
-    seed_zero = all(Fj.diff(ui) == 0 for Fj in seed_F for ui in u)
-    ours_nonzero = any(Fj.diff(ui) != 0 for Fj in ours_F for ui in u)
-    return dict(
-        id="eq21",
-        equation="(21)",
-        seed=_SEED["eq21"],
-        corrected=r"\mathcal{F}_j = " + sm.latex(c * sm.Symbol("elldot_j") ** 2 / 2),
-        check="∂(c/2 ℓ_j²)/∂q̇_i = 0 for every i, j (ℓ_j depends on q only): the seed's "
-        "choice adds no damping at all; with ℓ̇_j² the damping force is c ℓ̇_j ∂ℓ_j/∂q_i "
-        "(harmless in the seed's runs, which use λ = 0)",
-        passed=bool(seed_zero and ours_nonzero),
-    )
-
-
-def _erratum_theta_dot_q():
-    der = derive()
-    thd = theta.diff(t)
-    diff_rot = sm.expand((thd + u[2]) ** 2 - (u[2] ** 2 + 2 * thd * u[2]))
-    v2_seed = 2 * f.diff(t) * u[0] + u[0] ** 2 + 2 * g.diff(t) * u[1] + u[1] ** 2  # eq 11
-    T_seed = m * v2_seed / 2 + INERTIA * (u[2] ** 2 + 2 * thd * u[2]) / 2  # eq 14 with q̇ → q̇3
-    same = all(sm.expand(a - b) == 0 for a, b in zip(_el_of(der.T, 0), _el_of(T_seed, 0)))
-    return dict(
-        id="eq13-14",
-        equation="(13), (14)",
-        seed=_SEED["eq13-14"],
-        corrected=latex((thd + u[2]) ** 2),
-        check="(θ̇ + q̇3)² − (q̇3² + 2θ̇q̇3) = θ̇², and eq 11 drops ḟ² + ġ²; "
-        "these do not involve q̇, so T of eq 14 (reading q̇ as q̇3) gives the same "
-        "Euler–Lagrange equations as the full T",
-        passed=bool(diff_rot == thd**2 and same),
-    )
-
-
-def _erratum_partial():
-    der = derive()
-    # For any ℓ(q, t): ℓ̇ = Σ ∂ℓ/∂q_i q̇_i + ∂ℓ/∂t, so ∂(c/2 ℓ̇²)/∂q̇_i = c ℓ̇ ∂ℓ/∂q_i ...
-    ell = sm.Function("ell")(*q, t)
-    F_general = c * ell.diff(t) ** 2 / 2
-    general = all(
-        sm.expand(F_general.diff(ui) - c * ell.diff(t) * ell.diff(qi)) == 0 for qi, ui in zip(q, u)
-    )
-    # ... and for the derived spring lengths ∂ℓ̇_j/∂q̇_i = ∂ℓ_j/∂q_i holds term by term.
-    # (On plain symbols: differentiating with respect to q_i(t) is 3× slower.)
-    pairs = [(to_plain(lj), to_plain(lj.diff(t))) for lj in der.ell]
-    dots = all(ld.diff(ui) - lj.diff(qi) == 0 for lj, ld in pairs for qi, ui in zip(Q, U_))
-    ok = general and dots
-    j = sm.Symbol("j")
-    Fj = sm.Function(r"\mathcal{F}_j")(sm.Symbol("q_i"), sm.Symbol("qdot_i"))
-    return dict(
-        id="eq22",
-        equation="(22)",
-        seed=_SEED["eq22"],
-        corrected=sm.latex(sm.Sum(sm.Derivative(Fj, sm.Symbol("qdot_i")), (j, 1, 4))),
-        check="F_j depends on q and q̇: the operation is the partial ∂/∂q̇_i at fixed q, which "
-        "gives c ℓ̇_j ∂ℓ_j/∂q_i (since ∂ℓ̇_j/∂q̇_i = ∂ℓ_j/∂q_i), the damper force projected "
-        "on q_i",
-        passed=bool(ok),
-    )
-
-
-def _seed_vertex_forms():
-    """Seed eqs 16–19 as printed (one copy of eq 17), α_j and β_j, j = 1..4."""
-    r = position_of_centre()
-    centre = sm.Matrix([f, g])
-    a, s = sm.pi / 4, theta + q[2]
-    R2 = h / sm.sqrt(2)
-    alpha = (
-        r + d * sm.Matrix([sm.cos(a - s), -sm.sin(a - s)]),
-        r + d * sm.Matrix([sm.cos(a + s), sm.sin(a + s)]),
-        r + d * sm.Matrix([-sm.sin(a + s), sm.cos(a + s)]),
-        r - d * sm.Matrix([sm.sin(a - s), sm.cos(a - s)]),
-    )
-    beta = (
-        centre + R2 * sm.Matrix([sm.cos(a - theta), -sm.sin(a - theta)]),
-        centre + R2 * sm.Matrix([sm.cos(a + theta), sm.sin(a + theta)]),
-        centre + R2 * sm.Matrix([-sm.sin(a + theta), sm.cos(a + theta)]),
-        centre - R2 * sm.Matrix([sm.cos(a + theta), sm.sin(a + theta)]),
-    )
-    return alpha, beta
-
-
-def _erratum_eq17():
-    der = derive()
-    seed_alpha, seed_beta = _seed_vertex_forms()
-    pairs = list(zip(seed_alpha + seed_beta, der.alpha + der.beta))
-    ok = all(sm.expand(sm.expand_trig(x - y)) == sm.zeros(2, 1) for x, y in pairs)
-    return dict(
-        id="eq17",
-        equation="(17)",
-        seed="eq. (17), the vertices alpha_2 and beta_2, printed twice",
-        corrected="printed once; the four vertex pairs as printed are all correct",
-        check="eq 17 is printed twice, identically; eqs 16–19 as printed equal "
-        "α_j = r_cm + d (cos, sin)(θ + q3 + ψ_j), β_j = [f, g] + h/√2 (cos, sin)(θ + ψ_j), "
-        "ψ_j = −π/4, π/4, 3π/4, 5π/4, so no vertex is missing",
-        passed=bool(ok),
-    )
-
-
-def _erratum_diagonal():
-    der = derive()
-    # fu (Fu's trigonometric simplification) settles cos² + sin² at a tenth of simplify's cost.
-    radii_d = all(sm.fu(to_plain((a - der.r_cm).dot(a - der.r_cm))) == d**2 for a in der.alpha)
-    I_if_diagonal = _square_inertia(d / 2)
-    return dict(
-        id="fig5",
-        equation="figure 5 caption",
-        seed=_SEED["fig5"],
-        corrected=sm.latex(sm.Eq(sm.Symbol("I_zz"), INERTIA))
-        + r",\ d = \text{centre-to-vertex distance}",
-        check=f"eqs 16–19 put every vertex at distance d from r_cm, and I = m d²/3 (eq 12) is the "
-        f"inertia of a square of half-diagonal d; were d the diagonal, I = {I_if_diagonal}",
-        passed=bool(radii_d and sm.cancel(I_if_diagonal - m * d**2 / 12) == 0),
-    )
-
-
-def _erratum_omega0():
-    K = stiffness_at_rest().subs(dict(zip(k, [sm.Symbol("k", positive=True)] * 4)))
-    M = to_plain(derive().mass_matrix)
-    lam = sm.Symbol("omega2")  # ω²
-    roots = sm.roots(sm.Poly(sm.factor((K - lam * M).det()), lam))
-    kk = sm.Symbol("k", positive=True)
-    expected = {2 * kk / m: 2, sm.S.Zero: 1}
-    omegas = sorted((sm.sqrt(r) for r, n in roots.items() for _ in range(n)), key=lambda e: e != 0)
-    at_seed = math.sqrt(2 * 10 / 1)
-    return dict(
-        id="omega0",
-        equation="§2.3.1",
-        seed=_SEED["omega0"],
-        corrected=r"\omega = " + sm.latex(tuple(omegas)) + r"\ \mathrm{rad/s}",
-        check=f"linearised at rest: det(K − ω²M) = 0 gives ω² = 2k/m (twice, translation) and 0 "
-        f"(rotation: radial unstressed springs, cubic restoring torque); at k = 10 N/m, m = 1 kg "
-        f"ω = √20 = {at_seed:.4f} rad/s = {at_seed / (2 * math.pi):.4f} Hz, not √10 Hz",
-        passed=bool(roots == expected),
-    )
-
-
-def _erratum_theta():
-    left_to_right = sm.parse_expr("t/2*pi")
-    ours = t / (2 * sm.pi)
-    return dict(
-        id="theta",
-        equation="§2.3.1",
-        seed=_SEED["theta"],
-        corrected=r"\theta(t) = " + sm.latex(ours),
-        check=f"read left to right, t/2π is {left_to_right} (spin period 4 s); we read it as "
-        f"t/(2π) (θ̇ = 1/(2π) rad/s, period 4π² ≈ {4 * math.pi**2:.1f} s). The same sentence "
-        "then repeats 'g(t) = g0 sin(γt), θ(t) = 0 for all t', a copy slip: θ = 0 would make "
-        "the case 'revolving'",
-        passed=bool(sm.simplify(left_to_right - ours) != 0),
-    )
-
-
-def seed_errata():
-    """Errata of the seed's §2.3, each checked with SymPy now.
-
-    Returns
-    -------
-    list of dict
-        Keys ``id``, ``equation``, ``seed`` (LaTeX as printed), ``corrected`` (LaTeX from
-        ``sympy.latex`` of the derived form), ``check`` (what was verified), ``passed`` (bool).
-    """
-    return [
-        _erratum_inertia(),
-        _erratum_square(),
-        _erratum_dissipation(),
-        _erratum_theta_dot_q(),
-        _erratum_partial(),
-        _erratum_eq17(),
-        _erratum_diagonal(),
-        _erratum_omega0(),
-        _erratum_theta(),
-    ]
 
 
 def report_equations():

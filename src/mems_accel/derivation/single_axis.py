@@ -306,30 +306,3 @@ def report_equations():
         consts = d.constants[regime]
         eqs[f"constants_{regime}"] = r",\qquad ".join(_eq(s, consts[s]) for s in (C1, C2))
     return eqs
-
-
-def seed_errata():
-    """The seed's single-axis misprints, each tied to a check of :func:`checks` by name."""
-    s = seed_forms()
-    d = derive()
-    no_h = not sm.simplify(d.eom).has(h)
-    return [
-        {"id": "eq3", "equation": "Eq. (3)", "check": "eom_without_fdot2",
-         "seed": r"T = \tfrac12 m(2\dot f\dot q_1 + \dot q_1^2)",
-         "corrected": sm.latex(sm.Symbol("T")) + " = " + sm.latex(dotted(sm.expand(d.T))),
-         "note": "the printed '=' holds only up to the term m fdot^2/2, which is free of q_1 "
-                 "and so may be dropped without changing the equation of motion"},
-        {"id": "eq4", "equation": "Eq. (4)", "check": "lagrangian_has_U",
-         "seed": r"\mathcal{L} = T - U = \tfrac12 m(2\dot f\dot q_1+\dot q_1^2) = \dots",
-         "corrected": r"\mathcal{L} = " + sm.latex(dotted(sm.expand(d.L))),
-         "note": "the middle member repeats T and omits -U"},
-        {"id": "eq25", "equation": "Eq. (25)", "check": "q_h_eq25_as_printed",
-         "seed": sm.latex(s["q_h_eq25"]), "corrected": sm.latex(d.q_h["underdamped"]),
-         "note": "the sine and cosine lack their argument t; as printed it solves nothing"},
-        {"id": "eq28", "equation": "Eq. (28)", "check": "phase_range",
-         "seed": r"\phi(t) \in [0, 2\pi)", "corrected": r"\phi \in (0, \pi) \text{ for } \lambda, \gamma > 0",
-         "note": "phi does not depend on t, and Im((omega0^2-gamma^2)+2i lambda gamma) = 2 lambda gamma > 0"},
-        {"id": "h_single", "equation": "Sec. 2.2.1", "check": "eom_free_of_h",
-         "seed": "h = 1, d = 0.3", "corrected": r"\text{neither } h \text{ nor } d \text{ enters eq. (7)}",
-         "note": f"h cancels from U (checked: {no_h}); d belongs to the dual-axis model"},
-    ]

@@ -1,0 +1,184 @@
+"""Computations behind the errata of the source report's dual-axis model (its §2.3, §4).
+
+The geometry is rebuilt here in a few lines, independently of the derivation the report
+prints: the proof mass's corners sit at d·R(θ + q₃)·uⱼ from its centre, the packaging's at
+(h/√2)·R(θ)·uⱼ from its own, with uⱼ = (±1, ±1)/√2, and spring j joins corner j to corner j.
+The packaging's centre is kept at the origin (f = g = 0), which every check here allows.
+Each function returns formatted values for the erratum's sentences and ``passed``.
+"""
+
+import math
+
+import numpy as np
+import sympy as sm
+
+m, h, d, c, k = sm.symbols("m h d c k", positive=True)
+theta, t = sm.symbols("theta t", real=True)
+Q = sm.symbols("q_1:4", real=True)  # q₁, q₂ [m], q₃ [rad]
+QD = sm.symbols(r"\dot{q}_1 \dot{q}_2 \dot{q}_3", real=True)
+CORNERS = [sm.Matrix([1, -1]), sm.Matrix([1, 1]), sm.Matrix([-1, 1]), sm.Matrix([-1, -1])]
+SOURCE_DEVICE = {h: 1, d: sm.Rational(3, 10), m: 1}  # source §2.3.1: h = 1, d = 0.3, m = 1
+
+
+def _rot(angle):
+    return sm.Matrix([[sm.cos(angle), -sm.sin(angle)], [sm.sin(angle), sm.cos(angle)]])
+
+
+def lengths(q=Q, angle=theta):
+    """Spring lengths ℓⱼ for the mass at (q₁, q₂), turned by q₃, in a packaging turned by θ."""
+    centre = sm.Matrix(q[:2])
+    out = []
+    for u in CORNERS:
+        a = centre + d * _rot(angle + q[2]) * u / sm.sqrt(2)
+        b = h * _rot(angle) * u / 2  # (h/√2)·u/√2
+        out.append(sm.sqrt((a - b).dot(a - b)))
+    return out
+
+
+def _at_rest(expr):
+    return expr.subs(dict.fromkeys(Q, 0)).subs(theta, 0)
+
+
+def _hessian(expr, symbols, values):
+    """∂²expr/∂a∂b at rest (q = 0, θ = 0) for the numbers `values`, as floats, shape (n, n)."""
+    expr = expr.subs(theta, 0).subs(values)  # numbers first: the derivatives stay small
+    first = [expr.diff(a) for a in symbols]
+    return np.array([[float(_at_rest(da.diff(b)).evalf()) for b in symbols] for da in first])
+
+
+def potential(springs, squared=True):
+    """½ Σ kⱼ (ℓⱼ − ℓ₀)ᵖ with ℓ₀ = h/√2 − d, p = 2 (source eq. (15)) or 1 (eq. (20))."""
+    rest = h / sm.sqrt(2) - d
+    return sum(kj * (lj - rest) ** (2 if squared else 1) for kj, lj in zip(springs, lengths())) / 2
+
+
+def square_inertia(half_diagonal):
+    """I_zz about the centre of a homogeneous square of mass m, by integration over its area."""
+    x, y = sm.symbols("x y", real=True)
+    half = half_diagonal / sm.sqrt(2)
+    return sm.integrate(m / (2 * half) ** 2 * (x**2 + y**2), (x, -half, half), (y, -half, half))
+
+
+def inertia():
+    """Source eq. (20) has (m/3)d³; the integral over the square gives m d²/3, as in eq. (12)."""
+    I = square_inertia(d)
+    return {"I": sm.latex(I), "passed": bool(sm.simplify(I - m * d**2 / 3) == 0)}
+
+
+def square_dropped(k_value=10):
+    """Source eq. (20): without the square, the stiffness at rest is k/ℓ₀, not 2k (eq. (15))."""
+    values = {**SOURCE_DEVICE, k: k_value}
+    full = _hessian(potential([k] * 4), Q[:2], values)
+    printed = _hessian(potential([k] * 4, squared=False), Q[:2], values)
+    rest = float((h / sm.sqrt(2) - d).subs(values))
+    return {"k_full": f"{full[0, 0]:.3g}", "k_printed": f"{printed[0, 0]:.3g}",
+            "passed": bool(np.allclose(full, 2 * k_value * np.eye(2), rtol=1e-12)
+                           and np.allclose(printed, k_value / rest * np.eye(2), rtol=1e-12))}
+
+
+def dissipation_of_lengths():
+    """Source eq. (21): c/2 ℓⱼ² depends on q only, so its ∂/∂q̇ᵢ vanish: it damps nothing."""
+    ells = lengths()
+    zero = all(sm.diff(c * lj**2 / 2, qd) == 0 for lj in ells for qd in QD)
+    ell = sm.Function("ell")(t)
+    rate = sm.diff(c * ell.diff(t) ** 2 / 2, ell.diff(t))
+    return {"force": sm.latex(rate.subs(ell.diff(t), sm.Symbol(r"\dot{\ell}_j"))),
+            "passed": bool(zero and rate == c * ell.diff(t))}
+
+
+def rotation_energy():
+    """Source eqs. (13)–(14): (θ̇ + q̇₃)² − (q̇₃² + 2θ̇q̇₃) = θ̇², which no q̇ enters."""
+    th_dot = sm.Symbol(r"\dot{\theta}")
+    gap = sm.expand((th_dot + QD[2]) ** 2 - (QD[2] ** 2 + 2 * th_dot * QD[2]))
+    return {"full": sm.latex((th_dot + QD[2]) ** 2), "gap": sm.latex(gap),
+            "passed": bool(gap == th_dot**2)}
+
+
+def partial_derivative():
+    """Source eq. (22): for ℓ(q, t), ∂(c ℓ̇²/2)/∂q̇ᵢ = c ℓ̇ ∂ℓ/∂qᵢ: a partial, at fixed q."""
+    qs = [sm.Function(f"q{i}")(t) for i in (1, 2, 3)]
+    ell = sm.Function("ell")(*qs, t)
+    F = c * ell.diff(t) ** 2 / 2
+    ok = all(sm.expand(F.diff(qi.diff(t)) - c * ell.diff(t) * ell.diff(qi)) == 0 for qi in qs)
+    return {"passed": bool(ok)}
+
+
+def source_vertices():
+    """Source eqs. (16)–(19) as printed (eq. (17) once), α relative to r_cm, β to the centre."""
+    a, s = sm.pi / 4, theta + Q[2]
+    R2 = h / sm.sqrt(2)
+    alpha = (d * sm.Matrix([sm.cos(a - s), -sm.sin(a - s)]),
+             d * sm.Matrix([sm.cos(a + s), sm.sin(a + s)]),
+             d * sm.Matrix([-sm.sin(a + s), sm.cos(a + s)]),
+             -d * sm.Matrix([sm.sin(a - s), sm.cos(a - s)]))
+    beta = (R2 * sm.Matrix([sm.cos(a - theta), -sm.sin(a - theta)]),
+            R2 * sm.Matrix([sm.cos(a + theta), sm.sin(a + theta)]),
+            R2 * sm.Matrix([-sm.sin(a + theta), sm.cos(a + theta)]),
+            -R2 * sm.Matrix([sm.cos(a + theta), sm.sin(a + theta)]))
+    return alpha, beta
+
+
+def vertices_complete():
+    """Source eqs. (16)–(19): the four printed pairs are the four corners; none is missing."""
+    alpha, beta = source_vertices()
+    ours_a = [d * _rot(theta + Q[2]) * u / sm.sqrt(2) for u in CORNERS]
+    ours_b = [h * _rot(theta) * u / 2 for u in CORNERS]
+    same = all(sm.simplify(sm.expand_trig(x - y)) == sm.zeros(2, 1)
+               for x, y in zip(alpha + beta, ours_a + ours_b))
+    return {"n": str(len(alpha)), "passed": bool(same)}
+
+
+def half_diagonal():
+    """Source Fig. 5 caption: by eqs. (16)–(19) the corners lie at d from the centre."""
+    alpha, _ = source_vertices()
+    radii = all(sm.simplify(a.dot(a)) == d**2 for a in alpha)
+    wrong = square_inertia(d / 2)
+    return {"I_diagonal": sm.latex(wrong),
+            "passed": bool(radii and sm.simplify(wrong - m * d**2 / 12) == 0)}
+
+
+def natural_frequencies(k_value=10):
+    """Source §2.3.1: linearised at rest, ω² = 2k/m twice (translation) and 0 (rotation)."""
+    values = {**SOURCE_DEVICE, k: k_value}
+    K = _hessian(potential([k] * 4), Q, values)
+    M = np.diag([1.0, 1.0, 0.3**2 / 3])  # m, m, m d²/3 with m = 1, d = 0.3
+    omega_sq = np.sort(np.linalg.eigvals(np.linalg.solve(M, K)).real)
+    w = math.sqrt(omega_sq[-1])
+    return {"omega": f"{w:.3f}", "hz": f"{w / (2 * math.pi):.3f}", "k": f"{k_value:g}",
+            "printed_hz": f"{math.sqrt(k_value):.3f}",
+            "passed": bool(np.allclose(omega_sq, [0, 2 * k_value, 2 * k_value], rtol=1e-12,
+                                       atol=1e-9 * k_value))}
+
+
+def theta_precedence():
+    """Source §2.3.1: t/2π read left to right is πt/2; the intended rate is t/(2π)."""
+    left_to_right = sm.parse_expr("t/2*pi", local_dict={"t": t})
+    intended = t / (2 * sm.pi)
+    return {"literal": sm.latex(left_to_right), "intended": sm.latex(intended),
+            "period": f"{4 * math.pi ** 2:.1f}",
+            "passed": bool(sm.simplify(left_to_right - intended) != 0)}
+
+
+def angular_velocity():
+    """After source eq. (9): Ω_z = d(q₃ + θ)/dt is a rate of turning; for θ = t/(2π) it is constant."""
+    omega_z = sm.diff(t / (2 * sm.pi), t)
+    return {"omega_z": sm.latex(omega_z), "passed": bool(not omega_z.has(t))}
+
+
+def damping_rate():
+    """Source §2.3.1 "λ = 0": the dual axis is damped by c; at rest its translations decay at c/m."""
+    rates = [sm.Matrix([lj.diff(qi) for qi in Q]) for lj in lengths()]
+    F = sum(c * (g.dot(sm.Matrix(QD))) ** 2 / 2 for g in rates)  # ℓ̇ⱼ = ∇ℓⱼ · q̇, f = g = θ = 0
+    C = _hessian(F.subs(c, 1), QD, SOURCE_DEVICE)  # per unit c
+    # m q̈ + C q̇ + K q = 0 decays at C/(2m) per translation: with C = 2c, at c/m.
+    return {"C": sm.latex(sm.nsimplify(C[0, 0]) * c), "decay": sm.latex(sm.nsimplify(C[0, 0] / 2) * c / m),
+            "passed": bool(np.allclose(C, np.diag([2.0, 2.0, 0.0]), atol=1e-12))}
+
+
+def turning_packaging(springs=(7, 9, 11, 13)):
+    """Source §4: a turn θ(t) with f = g = 0 leaves every spring at its rest length at q = 0."""
+    rest = h / sm.sqrt(2) - d
+    at_q0 = [lj.subs(dict.fromkeys(Q, 0)) for lj in lengths()]
+    unstretched = all(sm.trigsimp(sm.expand(lj**2 - rest**2)) == 0 for lj in at_q0)
+    K = _hessian(potential(list(springs)), Q, SOURCE_DEVICE)
+    return {"passed": bool(unstretched and np.allclose(K[:2, 2], 0, atol=1e-12 * max(springs)))}

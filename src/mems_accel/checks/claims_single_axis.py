@@ -1,0 +1,140 @@
+"""Computations behind the errata of the source report's single-axis model (its §2.2, §3.1).
+
+Each function re-derives, with its own few lines of SymPy or NumPy, what one erratum needs:
+it does not call the derivation or the numerical model that the report uses, so that an
+error there cannot hide an error in the source report.  Each returns a dict of already
+formatted values (LaTeX without dollars, or numbers as text) for the erratum's sentences,
+and ``passed``: True when the computation confirms the correction.
+"""
+
+import numpy as np
+import sympy as sm
+
+t = sm.Symbol("t", positive=True)  # time [s]
+m, k, A, F = sm.symbols("m k A F", positive=True)
+omega0 = sm.Symbol("omega_0", positive=True)
+lam = sm.Symbol("lambda", positive=True)
+gamma = sm.Symbol("gamma", positive=True)
+# Velocities and the coordinate as plain symbols: the checks below need no functions of t.
+f_dot, q_dot, q1 = sm.symbols(r"\dot{f} \dot{q}_{1} q_{1}", real=True)
+C_A, C_B = sm.symbols("A B")  # the source's homogeneous constants
+
+
+def amplitude():
+    """Steady-state amplitude of q̈ + 2λq̇ + ω₀²q = γ²F sin γt, from |γ²F / (ω₀² − γ² + 2iλγ)|."""
+    return gamma**2 * F / sm.sqrt((omega0**2 - gamma**2) ** 2 + (2 * lam * gamma) ** 2)
+
+
+def _operator(x):
+    """ẍ + 2λẋ + ω₀²x for an expression in t."""
+    return x.diff(t, 2) + 2 * lam * x.diff(t) + omega0**2 * x
+
+
+def kinetic_energy():
+    """Source eq. (3): ½m(d(f + q₁)/dt)² against the printed ½m(2ḟq̇₁ + q̇₁²)."""
+    full = m * (f_dot + q_dot) ** 2 / 2
+    printed = m * (2 * f_dot * q_dot + q_dot**2) / 2
+    gap = sm.expand(full - printed)
+    free = all(gap.diff(s) == 0 for s in (q_dot, q1))
+    return {"T": sm.latex(full), "gap": sm.latex(gap),
+            "passed": bool(free and sm.simplify(gap - m * f_dot**2 / 2) == 0)}
+
+
+def lagrangian():
+    """Source eq. (4): its middle member equals T; L = T − U differs from it by −½kq₁²."""
+    T = m * (f_dot + q_dot) ** 2 / 2
+    U = k * q1**2 / 2
+    middle = m * (2 * f_dot * q_dot + q_dot**2) / 2
+    missing = sm.expand((T - U) - middle - m * f_dot**2 / 2)
+    return {"L": sm.latex(T - U), "missing": sm.latex(missing),
+            "passed": bool(missing != 0 and sm.simplify(missing + U) == 0)}
+
+
+def underdamped_solution():
+    """Source eq. (25) as printed (sine and cosine of a constant) against the form with t."""
+    w = sm.sqrt(omega0**2 - lam**2)
+    printed = sm.exp(-lam * t) * (C_A * sm.sin(w) + C_B * sm.cos(w))
+    right = sm.exp(-lam * t) * (C_A * sm.sin(w * t) + C_B * sm.cos(w * t))
+    factor = sm.simplify(_operator(printed) / printed)
+    return {"q_h": sm.latex(right), "factor": sm.latex(factor),
+            "passed": bool(sm.simplify(_operator(right)) == 0
+                           and sm.simplify(factor - (omega0**2 - lam**2)) == 0)}
+
+
+def phase_range():
+    """Source eq. (28): Im((ω₀² − γ²) + 2iλγ) = 2λγ > 0, and nothing in it depends on t."""
+    z = omega0**2 - gamma**2 + 2 * sm.I * lam * gamma
+    im = sm.im(z)
+    return {"im": sm.latex(im), "passed": bool(im.is_positive and not z.has(t))}
+
+
+def stationary_points(pair=(1.0, 2.5)):
+    """Roots of dA/dγ: γ = 0 and γ² = ω₀⁴/(ω₀² − 2λ²), real only when ω₀² > 2λ².
+
+    Parameters
+    ----------
+    pair : tuple of float
+        (ω₀ [rad/s], λ [1/s]) with ω₀² < 2λ², at which the roots are evaluated.
+    """
+    numer = sm.factor(sm.numer(sm.together(amplitude().diff(gamma))))
+    x = sm.Symbol("x")
+    bracket = sm.cancel(numer / (2 * F * gamma))
+    (x_root,) = sm.solve(bracket.subs(gamma**2, x), x)
+    poly = sm.Poly(numer.subs({omega0: pair[0], lam: pair[1], F: 1}), gamma)
+    roots = np.roots([float(a) for a in poly.all_coeffs()])
+    n_real = int(np.sum(np.abs(roots.imag) < 1e-12 * max(1.0, np.max(np.abs(roots)))))
+    imag = float(np.max(np.abs(roots.imag)))
+    return {"gamma_sq": sm.latex(x_root), "omega0": f"{pair[0]:g}", "lam": f"{pair[1]:g}",
+            "imag": f"{imag:.3f}", "n_real": str(n_real),
+            "passed": bool(pair[0] ** 2 < 2 * pair[1] ** 2 and n_real == 1
+                           and sm.simplify(x_root - omega0**4 / (omega0**2 - 2 * lam**2)) == 0)}
+
+
+def stiff_limit():
+    """Source eq. (39): lim A as ω₀ → ∞ is 0; ω₀²A/γ² tends to F."""
+    a = amplitude()
+    lim_a = sm.limit(a, omega0, sm.oo)
+    lim_scaled = sm.limit(a * omega0**2 / gamma**2, omega0, sm.oo)
+    return {"lim_A": sm.latex(lim_a), "lim_scaled": sm.latex(lim_scaled),
+            "passed": bool(lim_a == 0 and lim_scaled == F)}
+
+
+def resonance_pairs(k_values, lam_values, mass):
+    """How many of the source's (ω₀, λ) pairs have no resonance peak: ω₀² ≤ 2λ².
+
+    Parameters
+    ----------
+    k_values, lam_values : sequence of float
+        Spring constants [N/m] and damping coefficients [1/s], combined as a product.
+    mass : float
+        Proof mass [kg]; ω₀ = √(k/m).
+    """
+    pairs = [(float(np.sqrt(kk / mass)), float(ll)) for kk in k_values for ll in lam_values]
+    none = [(w, ll) for w, ll in pairs if w**2 <= 2 * ll**2]
+    listed = ", ".join(f"({w:g}, {ll:g})" for w, ll in none)
+    return {"n_none": str(len(none)), "n": str(len(pairs)), "pairs": listed,
+            "passed": bool(0 < len(none) < len(pairs))}
+
+
+def polynomial_stop():
+    """Source §2.2.1: f₂ = At⁴/(t⁴ + 1) never reaches A and never stops for t > 0."""
+    f2 = A * t**4 / (t**4 + 1)
+    reaches = sm.solve(sm.Eq(f2, A), t)
+    stops = sm.solve(sm.Eq(f2.diff(t), 0), t)  # t > 0 by the symbol's assumption
+    return {"limit": sm.latex(sm.limit(f2, t, sm.oo)),
+            "passed": bool(reaches == [] and stops == [] and sm.limit(f2, t, sm.oo) == A)}
+
+
+def polynomial_split():
+    """Source §3.1.2: the drive −f̈₂ is rational in t and dies out as t⁻⁶, no sinusoid."""
+    f2_dd = (A * t**4 / (t**4 + 1)).diff(t, 2)
+    tail = sm.limit(f2_dd * t**6, t, sm.oo)
+    return {"f2_dd": sm.latex(sm.factor(f2_dd)), "tail": sm.latex(tail),
+            "passed": bool(f2_dd.is_rational_function(t) and tail == -20 * A)}
+
+
+def h_cancels():
+    """Remark on source §2.2.1: h cancels from U = ½k(ℓ − ℓ₀)² with ℓ = q₁ + h/2, ℓ₀ = h/2."""
+    h = sm.Symbol("h", positive=True)
+    U = k * ((q1 + h / 2) - h / 2) ** 2 / 2
+    return {"U": sm.latex(sm.expand(U)), "passed": bool(not sm.expand(U).has(h))}

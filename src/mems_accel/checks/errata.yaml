@@ -1,0 +1,430 @@
+# The errata of the source report, as data.  Each entry:
+#   id          a short name, unique
+#   where       the place in the source report ("source eq. (43)", "source §2.3.1", ...)
+#   class       error (false as printed), ambiguity (true under one reading only, or only under
+#               an unstated condition) or typo (a slip whose intended form is plain)
+#   quote       the source report's text, verbatim (the tests find it, whitespace normalised);
+#               `occurs` says how often it must be found when that is the point (default: ≥ 1);
+#               `also` lists further verbatim quotes of the same claim
+#   prints      what the table shows of it, if not the quote itself: the same text with its
+#               math typeset where the text conversion of the source lost the markup
+#   math        true when the quote is a piece of a display equation (LaTeX)
+#   correction  Markdown with $math$; [[name]] is a value returned by the computation
+#   check       one sentence, Markdown with $math$ and [[name]] values
+#   compute     module:function in mems_accel.checks, or `quotation` when the verbatim quote
+#               is the whole check; `args` names inputs (see errata.py)
+# Remarks (not errors) have the same fields, without `class`.
+
+# The single-axis parameters of source §2.2.1 (quoted verbatim by the tests); ω₀ = √(k/m).
+source_parameters:
+  k: [1, 25, 100]       # N/m, quoted as '$$k \in \{1,25,100\};$$'
+  lam: [0.5, 2.5, 5]    # 1/s, quoted as '$\lambda \in \{0.5,2.5,5\}$'
+  m: 1                  # kg
+
+errata:
+- id: kinetic-energy
+  where: source eq. (3)
+  class: error
+  quote: 'T = \frac{1}{2}m\left(\frac{d}{dt}(f(t) + q_1)\right)^2 = \frac{1}{2}m\left(2\dot{f}\dot{q}_1 + \dot{q}_1^2\right)'
+  math: true
+  correction: '$T = [[T]]$; the printed right-hand side is $T - [[gap]]$.'
+  check: >-
+    The two sides differ by $[[gap]]$, which contains neither $q_1$ nor $\dot q_1$, so the
+    equation of motion is the same; the dropped term is the proof mass's, not the packaging's.
+  compute: claims_single_axis:kinetic_energy
+
+- id: lagrangian-middle
+  where: source eq. (4)
+  class: typo
+  quote: '\mathcal{L} = T - U = \frac{1}{2}m\left(2\dot{f}\dot{q}_1 + \dot{q}_1^2\right) = \frac{1}{2}m\left(2\dot{f}\dot{q}_1 + \dot{q}_1^2\right) - \frac{1}{2}kq_1^2'
+  math: true
+  correction: '$\mathcal{L} = T - U = [[L]]$'
+  check: >-
+    The middle member equals $T$ alone; $T - U$ differs from it by $[[missing]]$ (and by the
+    term of source eq. (3)).
+  compute: claims_single_axis:lagrangian
+
+- id: underdamped-argument
+  where: source eq. (25)
+  class: typo
+  quote: 'q_{1h} = e^{-\lambda t} \left(A \sin\left(\sqrt{\omega_0^2 - \lambda^2}\right) + B \cos\left(\sqrt{\omega_0^2 - \lambda^2}\right) \right)'
+  math: true
+  correction: '$q_{1h} = [[q_h]]$'
+  check: >-
+    As printed, $\ddot q + 2\lambda\dot q + \omega_0^2 q$ gives $([[factor]])\,q_{1h} \neq 0$;
+    with $t$ in the sine and cosine it gives 0.
+  compute: claims_single_axis:underdamped_solution
+
+- id: phase-range
+  where: source eq. (28)
+  class: ambiguity
+  quote: '\phi(t) \in [0, 2\pi)'
+  math: true
+  correction: '$\phi$ does not depend on $t$, and $\phi \in (0, \pi)$ for $\lambda, \gamma > 0$.'
+  check: >-
+    The imaginary part of $(\omega_0^2 - \gamma^2) + 2i\lambda\gamma$ is $[[im]] > 0$ and
+    nothing in it depends on $t$.
+  compute: claims_single_axis:phase_range
+
+- id: three-roots
+  where: source §3.1.1, after eq. (35)
+  class: error
+  quote: 'which has three roots.'
+  correction: >-
+    Three real roots only when $\omega_0^2 > 2\lambda^2$; otherwise $\gamma_1 = 0$ is the only
+    real one.
+  check: >-
+    The numerator of $dA/d\gamma$ vanishes at $\gamma = 0$ and at $\gamma^2 = [[gamma_sq]]$,
+    which is negative when $\omega_0^2 < 2\lambda^2$; at the source's
+    $(\omega_0, \lambda) = ([[omega0]], [[lam]])$ it has [[n_real]] real root and the pair
+    $\pm [[imag]]\,i$.
+  compute: claims_single_axis:stationary_points
+
+- id: stiff-limit
+  where: source eq. (39)
+  class: error
+  quote: '\lim_{\omega_0 \to \infty} A(\omega_0, \lambda; \gamma) = \frac{F(\gamma/\omega_0)^2}{\sqrt{\left(1 - \gamma^2/\omega_0^2\right)^2 + (2\lambda\gamma)^2/\omega_0^4}} = F\left(\frac{\gamma}{\omega_0}\right)^2'
+  math: true
+  correction: >-
+    $\lim_{\omega_0 \to \infty} A = [[lim_A]]$; the intended statement is
+    $\lim_{\omega_0 \to \infty} \omega_0^2 A/\gamma^2 = [[lim_scaled]]$, that is
+    $A \approx F(\gamma/\omega_0)^2$ for $\omega_0 \gg \gamma$.
+  check: >-
+    SymPy's limits of source eq. (27) as $\omega_0 \to \infty$ are $[[lim_A]]$ for $A$ and
+    $[[lim_scaled]]$ for $\omega_0^2 A/\gamma^2$; a limit cannot keep $\omega_0$.
+  compute: claims_single_axis:stiff_limit
+
+- id: resonance-for-every-pair
+  where: source Fig. 6 caption
+  class: error
+  quote: 'For each combination, we considered γ at double the natural frequency (in blue), at resonance (in orange)'
+  correction: >-
+    [[n_none]] of the [[n]] pairs have no resonance ($\omega_0^2 \le 2\lambda^2$), so no
+    curve can be drawn at resonance for them.
+  check: >-
+    Among the source's $k \in \{1, 25, 100\}$ N/m, $\lambda \in \{0.5, 2.5, 5\}$ s⁻¹ with
+    $m = 1$ kg, the pairs $(\omega_0, \lambda)$ = [[pairs]] have $\omega_0^2 \le 2\lambda^2$.
+  compute: claims_single_axis:resonance_pairs
+  args: [source_k, source_lam, source_m]
+
+- id: polynomial-stop
+  where: source §2.2.1
+  class: ambiguity
+  quote: 'decelerates to a stop at x = 1'
+  correction: >-
+    $f_2 < A$ and $\dot f_2 > 0$ for every $t > 0$; the packaging approaches $x = A$ only as
+    $t \to \infty$.
+  check: >-
+    For $f_2 = At^4/(t^4 + 1)$ (source eq. (8)), $f_2 = A$ and $\dot f_2 = 0$ have no solution
+    with $t > 0$, and $\lim_{t \to \infty} f_2 = [[limit]]$.
+  compute: claims_single_axis:polynomial_stop
+
+- id: polynomial-split
+  where: source §3.1.2
+  class: ambiguity
+  quote: 'The phase portraits for $q_1 = q_{1h} + q_{1p}$'
+  correction: >-
+    For the polynomial drive $q_1$ is the numerical solution from rest as a whole; the
+    $q_{1p}$ of source eq. (26) belongs to the sinusoidal drive.
+  check: >-
+    The drive is $-\ddot f_2$ with $\ddot f_2 = [[f2_dd]]$, rational in $t$ and not a sinusoid,
+    and $t^6 \ddot f_2 \to [[tail]]$: it dies out, leaving no steady state to split off.
+  compute: claims_single_axis:polynomial_split
+
+- id: angular-frequency
+  where: source §2.3, after eq. (9)
+  class: error
+  quote: 'Ω_z is the angular frequency'
+  prints: '$\Omega_z$ is the angular frequency'
+  correction: '$\Omega_z = \dot\theta + \dot q_3$ is the angular velocity of the proof mass.'
+  check: >-
+    By source eq. (13), $\Omega_z$ is the rate of change of an orientation; for the source's
+    spinning case $\theta = t/(2\pi)$ it is the constant $[[omega_z]]$ rad/s, a rate of
+    turning with no oscillation.
+  compute: claims_dual_axis:angular_velocity
+
+- id: rotation-cross-term
+  where: source eqs. (13), (14)
+  class: typo
+  quote: '\dot{q}_3^2 + 2\dot{\theta}\dot{q}'
+  math: true
+  occurs: 3
+  correction: '$\Omega_z^2 = [[full]]$; the cross term is $2\dot\theta\dot q_3$.'
+  check: >-
+    $(\dot\theta + \dot q_3)^2 - (\dot q_3^2 + 2\dot\theta\dot q_3) = [[gap]]$, which no
+    $\dot q_i$ enters: dropping it leaves the equations of motion unchanged.
+  compute: claims_dual_axis:rotation_energy
+
+- id: inertia-cube
+  where: source eq. (20)
+  class: typo
+  quote: '\frac{1}{2}\left(\dot{q}_3^2 + 2\dot{\theta}\dot{q}\right)\frac{m}{3}d^3'
+  math: true
+  correction: '$I_{zz} = [[I]]$, as in source eqs. (12) and (14).'
+  check: >-
+    Integrating over the homogeneous square whose corners lie at $d$ from its centre gives
+    $I_{zz} = [[I]]$; $md^3/3$ does not have the units of a moment of inertia.
+  compute: claims_dual_axis:inertia
+
+- id: potential-square
+  where: source eq. (20)
+  class: typo
+  quote: '- \frac{1}{2}\sum_{j=1}^4 k_j\left(\ell_j - \left(\frac{h}{\sqrt{2}} - d\right)\right).'
+  math: true
+  correction: '$U = \frac{1}{2}\sum_{j=1}^{4} k_j \left(\ell_j - \left(h/\sqrt{2} - d\right)\right)^2$, as in source eq. (15).'
+  check: >-
+    With the source's $k_j = 10$ N/m, $h = 1$, $d = 0.3$, the stiffness at rest per
+    translation is $[[k_full]]$ N/m from source eq. (15) but $[[k_printed]]$ from source
+    eq. (20), whose sum has the units of a force.
+  compute: claims_dual_axis:square_dropped
+
+- id: dissipation-lengths
+  where: source eq. (21)
+  class: error
+  quote: '\mathscr{F}_j = \frac{c}{2} \ell_j^2'
+  math: true
+  correction: '$\mathcal{F}_j = \frac{c}{2}\dot\ell_j^2$, whose rate derivative is $[[force]]$.'
+  check: >-
+    $\ell_j$ depends on $q$ only, so every $\partial(c\ell_j^2/2)/\partial\dot q_i$ is zero:
+    the printed function dissipates nothing.
+  compute: claims_dual_axis:dissipation_of_lengths
+
+- id: total-derivative
+  where: source eq. (22)
+  class: ambiguity
+  quote: '\sum_{j=1}^4 \frac{d\mathcal{F}_j}{d\dot{q}_i}'
+  math: true
+  correction: '$\sum_{j=1}^{4} \partial\mathcal{F}_j/\partial\dot q_i$, the partial derivative at fixed $q$.'
+  check: >-
+    For any $\ell_j(q, t)$, $\partial(c\dot\ell_j^2/2)/\partial\dot q_i = c\,\dot\ell_j\,
+    \partial\ell_j/\partial q_i$ (SymPy), the damper force projected on $q_i$.
+  compute: claims_dual_axis:partial_derivative
+
+- id: vertex-twice
+  where: source eq. (17)
+  class: typo
+  quote: '\underline{\alpha}_{2} = \underline{r}_{cm} + d \begin{bmatrix} \cos(\pi/4 + (\theta + q_{3})) \\ \sin(\pi/4 + (\theta + q_{3})) \end{bmatrix}'
+  math: true
+  occurs: 2
+  correction: >-
+    One copy of source eq. (17); the repetition may be an artefact of the text conversion of
+    the source report rather than of the report itself.
+  check: >-
+    Source eqs. (16)–(19) as printed, with eq. (17) once, give the [[n]] corners
+    $d\,R(\theta + q_3)(\pm 1, \pm 1)/\sqrt{2}$ and $(h/\sqrt{2})R(\theta)(\pm 1, \pm 1)/\sqrt{2}$:
+    nothing is missing.
+  compute: claims_dual_axis:vertices_complete
+
+- id: diagonal-length
+  where: source Fig. 5 caption
+  class: error
+  quote: 'a rigid, homogeneous square of diagonal length d'
+  correction: 'A homogeneous square whose centre-to-corner distance (half-diagonal) is $d$.'
+  check: >-
+    Source eqs. (16)–(19) put every corner at distance $d$ from $\underline{r}_{cm}$, and
+    $I_{zz} = md^2/3$ (source eq. (12)) belongs to that square; with diagonal $d$ it would be
+    $[[I_diagonal]]$.
+  compute: claims_dual_axis:half_diagonal
+
+- id: dual-damping-lambda
+  where: source §2.3.1
+  class: ambiguity
+  quote: 'k_i = 10, i = 1, 2, 3, 4;$$ $\lambda = 0$'
+  prints: '$k_i = 10, \ldots;\ \lambda = 0$'
+  correction: >-
+    $c = 0$: the dual axis is damped by the per-spring $c$, and $\lambda$ is not defined for
+    it.
+  check: >-
+    Linearised at rest, $\mathcal{F} = \sum_j \frac{c}{2}\dot\ell_j^2$ gives the damping
+    $[[C]]$ per translation, so those modes decay at $[[decay]]$, not at the $c/(2m)$ that
+    the single-axis $\lambda$ would suggest.
+  compute: claims_dual_axis:damping_rate
+
+- id: natural-frequency
+  where: source §2.3.1
+  class: error
+  quote: 'So the natural frequency of the system was $\omega_0 = \sqrt{10}$ Hz.'
+  correction: >-
+    $\omega = \sqrt{2k/m} = [[omega]]$ rad/s ($[[hz]]$ Hz) for each translation, and
+    $\omega = 0$ for the rotation.
+  check: >-
+    The eigenvalues of $M^{-1}K$ at rest ($k_j = [[k]]$ N/m, $m = 1$ kg, $h = 1$, $d = 0.3$)
+    are $\omega^2 = 0$ and $2k/m$ twice, since each diagonal spring adds
+    $k_j \mathbf{e}_j \mathbf{e}_j^{\mathsf{T}}$; $\sqrt{10} = [[printed_hz]]$ is neither.
+  compute: claims_dual_axis:natural_frequencies
+
+- id: spin-rate
+  where: source §2.3.1
+  class: ambiguity
+  quote: '$\theta(t) = t/2\pi$'
+  correction: '$\theta(t) = [[intended]]$, one turn in $4\pi^2 \approx [[period]]$ s.'
+  check: >-
+    Read left to right, $t/2\pi$ is $[[literal]]$ (SymPy's parser), a turn in 4 s; the
+    spinning case is read here as $[[intended]]$.
+  compute: claims_dual_axis:theta_precedence
+
+- id: repeated-fragment
+  where: source §2.3.1
+  class: typo
+  quote: '$\theta(t) = t/2\pi$. $g(t) = g_0\sin(\gamma t)$, $\theta(t) = 0$ for all t.'
+  correction: >-
+    Without the repeated "$g(t) = g_0\sin(\gamma t)$, $\theta(t) = 0$ for all t", which would
+    stop the spin; it may be an artefact of the text conversion of the source report.
+  check: >-
+    The fragment restates the end of the "Revolving" line above it (both found verbatim in
+    the source text by the tests) and contradicts $\theta(t) = t/2\pi$ just before it.
+  compute: quotation
+  also: ['$g(t) = g_0\sin(\gamma t), \theta(t) = 0$ for all t.']
+
+- id: phrase-portraits
+  where: source Figs. 10–12 captions
+  class: typo
+  quote: 'Phrase portraits of the generalized coordinates'
+  occurs: 3
+  correction: 'Phase portraits.'
+  check: 'The three captions are found verbatim in the source text by the tests.'
+  compute: quotation
+
+- id: turning-packaging
+  where: source §4
+  class: error
+  quote: 'we do not whether the proof mass was displaced due to translational acceleration or rotational acceleration'
+  correction: >-
+    A turning packaging does not drive $q_1, q_2$ at linear order; an accelerometer measures
+    specific force in its own axes, and finding the inertial acceleration needs the
+    orientation, which a gyroscope supplies.
+  check: >-
+    With $f = g = 0$ and any $\theta$, every spring keeps its rest length at $q = 0$, and
+    $\partial^2 U/\partial q_i\,\partial q_3 = 0$ at rest ($i = 1, 2$, even for unequal $k_j$):
+    a turn drives $q_3$ alone at linear order.
+  compute: claims_dual_axis:turning_packaging
+
+- id: percentage-error
+  where: source §4, before eq. (42)
+  class: ambiguity
+  quote: 'when the percentage error is less than a specified upper-bound, $E \in [0,1]$'
+  correction: 'The relative error, a fraction: $E = 0.05$ means 5 %.'
+  check: >-
+    The left side of source eq. (42) is $[[value]]$ ([[percent]] %) at
+    $\gamma = \omega_0/\sqrt{21}$ with $\lambda = 0$: a fraction, compared with
+    $E \le 1$.
+  compute: claims_linearity:percentage
+
+- id: absolute-value
+  where: source eq. (43)
+  class: error
+  quote: '\frac{\omega_0^2}{\sqrt{(\omega_0^2 - \gamma^2)^2 + (2\lambda\gamma)^2}} - 1 - E \le 0'
+  math: true
+  correction: '$\left|\omega_0^2/\sqrt{(\omega_0^2 - \gamma^2)^2 + (2\lambda\gamma)^2} - 1\right| \le E$, as in source eq. (42).'
+  check: >-
+    The ratio tends to $[[lim_r]]$ as $\gamma \to \infty$, so without the absolute value the
+    left side tends to $-1 - E < 0$ and every large $\gamma$ would count as linear.
+  compute: claims_linearity:absolute_value
+
+- id: series-order
+  where: source §4, before eq. (45)
+  class: typo
+  quote: 'only keeping terms with order less than 2'
+  correction: 'Keeping the terms up to order 2 in $\gamma$.'
+  check: >-
+    The series of the ratio minus 1, cut after $\gamma^2$, is $[[lhs]]$, the left side of
+    source eq. (45) without $-E$; cut below order 2 it would leave $-E$ alone.
+  compute: claims_linearity:series_order
+
+- id: tolerance-letter
+  where: source §4, after eq. (45), and eq. (46)
+  class: typo
+  quote: '\gamma_{\text{max}} = \omega_0 \sqrt{N}'
+  math: true
+  correction: '$\gamma_{\mathrm{max}} = [[gamma_max]]$, and $[[small]]$ for $\lambda \ll \omega_0$.'
+  check: >-
+    The printed root with $N$ turns the left side of source eq. (45) into $[[rest]]$: it
+    solves eq. (45) only when $N = E$.
+  compute: claims_linearity:tolerance_letter
+
+- id: upper-bound
+  where: source §4, after eq. (45)
+  class: error
+  quote: 'The positive root to equation (45) gives an upper bound of γ'
+  correction: 'An estimate of $\gamma_{\mathrm{max}}$, not a bound.'
+  check: >-
+    Over the [[n]] distinct $(\zeta, E)$ cases of the source's pairs with
+    $\omega_0^2 > 2\lambda^2$, the series value lies above the exact $\gamma_{\mathrm{max}}$
+    in [[above]] and below it in [[below]].
+  compute: claims_linearity:upper_bound
+  args: [source_zetas, tolerances]
+
+- id: inverse-lambda
+  where: source §4, after eq. (46)
+  class: error
+  quote: 'Interestingly, $\gamma_{max} \propto 1/\lambda$.'
+  correction: >-
+    The series $\gamma_{\mathrm{max}}$ grows with $\lambda$, eq. (46) does not depend on it,
+    and the exact $\gamma_{\mathrm{max}}$ falls as $1/\lambda$ only for $\zeta \gg 1$.
+  check: >-
+    $\partial\gamma_{\mathrm{max}}/\partial\lambda = [[slope]] > 0$ wherever the series value
+    is real; the exact $d\ln\gamma_{\mathrm{max}}/d\ln\lambda$ at $\zeta = [[zeta]]$,
+    $E = [[E]]$ is $[[log_slope]]$.
+  compute: claims_linearity:inverse_lambda
+  args: [tolerance]
+
+- id: damping-range
+  where: source §4, after eq. (46); again source §5
+  class: error
+  quote: 'increasing the damping in the system actually reduces the optimal operating range of the accelerometer'
+  also: ['but comes at the expense of a lower maximum linear operating frequency']
+  correction: >-
+    More damping widens the linear range up to $\zeta_{\mathrm{opt}}$ and narrows it beyond.
+  check: >-
+    At $E = [[E]]$, $\zeta_{\mathrm{opt}} = [[zeta_opt]]$; the exact
+    $\gamma_{\mathrm{max}}/\omega_0$ is [[rising]] at $\zeta/\zeta_{\mathrm{opt}} = 1/4$,
+    $1/2$, $0.999$ and [[falling]] at $1.001$, $2$, $4$.
+  compute: claims_linearity:damping_range
+  args: [tolerance]
+
+- id: recovery-time
+  where: source §5
+  class: error
+  quote: 'increasing the damping coefficient shortens the recovery time'
+  correction: >-
+    Only up to about critical damping; beyond it the slow pole tends to
+    $\omega_0^2/(2\lambda)$ and recovery lengthens.
+  check: >-
+    For $\lambda > \omega_0$ the slow decay rate $[[sigma]]$ equals
+    $\omega_0^2/(\lambda + \sqrt{\lambda^2 - \omega_0^2})$, which falls with $\lambda$; its
+    time constant is [[taus]] times $1/\omega_0$ at $\zeta = 1, 2, 5, 10$.
+  compute: claims_linearity:recovery
+
+- id: low-frequencies
+  where: source §5
+  class: error
+  quote: 'but the accelerometer becomes insensitive to lower frequencies'
+  correction: >-
+    A higher $\omega_0$ lowers the sensitivity $|q_1/\ddot f| \approx 1/\omega_0^2$ at every
+    frequency in the band alike; low frequencies are not singled out.
+  check: >-
+    $\lim_{\gamma \to 0} \omega_0^2 |H| = [[lim]]$ for every $\lambda$, with
+    $H = 1/(\omega_0^2 - \gamma^2 + 2i\lambda\gamma)$; at $\zeta = [[zeta]]$,
+    $\omega_0^2|H|$ is [[flat]] at $\gamma/\omega_0 = 0.01, 0.1$.
+  compute: claims_linearity:low_frequency
+
+remarks:
+- id: single-axis-h-d
+  where: source §2.2.1
+  quote: '$h = 1;$ $d = 0.3.$'
+  occurs: 2
+  correction: >-
+    Listed among the single-axis parameters, $h$ cancels from the spring energy and $d$ belongs
+    to the dual-axis model; neither changes a single-axis result.
+  check: 'With $\ell = q_1 + h/2$ and $\ell_0 = h/2$, $U = [[U]]$ contains no $h$.'
+  compute: claims_single_axis:h_cancels
+
+- id: script-f
+  where: source eqs. (1), (2), (5), (21), (22)
+  quote: 'where \mathscr{F} is a function of the generalized velocities'
+  prints: 'where $\mathscr{F}$ is a function of the generalized velocities'
+  correction: >-
+    The dissipation function is written $\mathcal{F}$ in source eqs. (1) and (22) and
+    $\mathscr{F}$ elsewhere; one function is meant throughout.
+  check: 'The two spellings are found verbatim in the source text by the tests.'
+  compute: quotation
