@@ -1,23 +1,277 @@
-"""Errata table cells: LaTeX stays math, text stays text, and nothing breaks pandoc."""
+"""The errata of the source report: records well formed, quotations verbatim, checks right.
 
+Each computation of ``mems_accel.checks.claims_*`` is tested against a value worked out by
+hand or by a second method (a brute-force scan, a finite difference), not against its output.
+"""
+
+import math
+import re
+from pathlib import Path
+
+import numpy as np
 import pytest
+import sympy as sm
 
+from mems_accel.checks import claims_dual_axis as cd
+from mems_accel.checks import claims_linearity as cl
+from mems_accel.checks import claims_single_axis as cs
 from mems_accel.checks import errata
 from mems_accel.pipeline import report
 
+ROOT = Path(__file__).resolve().parents[1]
+SOURCE = ROOT.parent / "shared" / "seed" / "000_6c4ec747d05c847d.txt"
+E_LIST = [0.01, 0.05, 0.1]
 
-@pytest.mark.parametrize("raw,cell", [
-    (r"\frac{1}{2}", r"$\frac{1}{2}$"),
-    (r"\omega_0 = \sqrt{10}\ \text{Hz}", r"$\omega_0 = \sqrt{10}$ Hz"),
-    (r"\text{neither } h \text{ nor } d", "neither $h$ nor $d$"),
-    ("omega_0^2 <= 2 lambda^2", r"omega\_0\^2 \<= 2 lambda\^2"),
-    ("check `eom_x`: a|b", r"check `eom_x`: a\|b"),
+
+@pytest.fixture(scope="module")
+def collected():
+    return errata.collect(E_LIST)
+
+
+@pytest.fixture(scope="module")
+def source_text():
+    if not SOURCE.is_file():
+        pytest.skip(f"the source report's text is not beside the checkout ({SOURCE})")
+    return " ".join(SOURCE.read_text(encoding="utf-8").split())
+
+
+def _entries():
+    data = errata.load()
+    return data["errata"] + data["remarks"]
+
+
+# --- the records ---------------------------------------------------------------------------
+
+
+def test_records_are_well_formed_and_every_check_passes(collected):
+    records, remarks = collected
+    assert len(records) >= 30 and remarks
+    for e in records:
+        assert e.category in errata.CLASSES, e.id
+    for e in remarks:
+        assert e.category == "remark"
+    for e in records + remarks:
+        assert e.where.startswith("source "), e.id  # never confused with our own numbering
+        for text in (e.quote, e.prints, e.correction, e.check):
+            assert isinstance(text, str) and text.strip(), e.id
+        assert "[[" not in e.correction + e.check, e.id  # every value was filled in
+        assert e.passed is True, e.id
+
+
+def test_no_duplicates(collected):
+    records, remarks = collected
+    ids = [e.id for e in records + remarks]
+    assert len(ids) == len(set(ids))
+    quotes = [e.quote for e in records + remarks]
+    assert len(quotes) == len(set(quotes))
+    # The two sentences once listed twice each: one row for each now.
+    assert sum("propto 1/\\lambda" in e.quote for e in records) == 1
+    assert sum("reduces the optimal operating range" in e.quote for e in records) == 1
+
+
+def test_counts_by_class(collected):
+    records, _ = collected
+    n = errata.counts(records)
+    assert sum(n.values()) == len(records) and all(n.values())
+
+
+def test_the_missed_errata_are_there(collected):
+    ids = {e.id for e in collected[0]}
+    assert {"stiff-limit", "recovery-time", "turning-packaging", "low-frequencies",
+            "three-roots", "angular-frequency", "percentage-error", "dual-damping-lambda",
+            "polynomial-split"} <= ids
+
+
+def test_possible_conversion_artefacts_are_hedged(collected):
+    by_id = {e.id: e for e in collected[0]}
+    for key in ("vertex-twice", "repeated-fragment"):
+        assert "artefact of the text conversion" in by_id[key].correction
+
+
+@pytest.mark.parametrize("entry", _entries(), ids=lambda e: e["id"])
+def test_quotation_is_verbatim(entry, source_text):
+    quotes = [entry["quote"], *entry.get("also", [])]
+    for quote in quotes:
+        found = source_text.count(" ".join(quote.split()))
+        assert found == entry.get("occurs", found) and found >= 1, quote
+
+
+def test_source_parameters_are_quoted(source_text):
+    assert r"$$k \in \{1,25,100\};$$" in source_text
+    assert r"$\lambda \in \{0.5,2.5,5\}$ $m = 1;$" in source_text
+    p = errata.load()["source_parameters"]
+    assert (p["k"], p["lam"], p["m"]) == ([1, 25, 100], [0.5, 2.5, 5], 1)
+
+
+# --- the rendered tables -------------------------------------------------------------------
+
+_MATH = re.compile(r"(?<!\\)\$(.+?)(?<!\\)\$")
+_GREEK = r"\b(alpha|beta|gamma|delta|lambda|omega|omega0|zeta|theta|phi|sigma|ell)\b"
+_TEXT_LEAKS = [r"\*\*", r"(?<!\\)\^", r"(?<!\\)_", "->", "<=", ">=", r"sqrt\(", "`",
+               r"\w+\(\)", r"\w+\.\w+\(", _GREEK, r"\bseed\b"]
+_MATH_LEAKS = [r"\*\*", "->", "<=", ">=", r"sqrt\(", r"\boo\b", r"(?<!\\)\b(lambda|omega|gamma)"]
+
+
+def _leaks(markdown):
+    problems = []
+    for line in markdown.splitlines()[2:]:
+        text = _MATH.sub(" ", line).replace("\\_", "").replace("\\^", "")
+        problems += [p for p in _TEXT_LEAKS if re.search(p, text)]
+        problems += [p for m in _MATH.finditer(line) for p in _MATH_LEAKS if re.search(p, m[1])]
+        problems += ["$digit" for m in _MATH.finditer(line) if line[m.end():m.end() + 1].isdigit()]
+    return problems
+
+
+def test_the_guard_catches_known_bad_cells():
+    for bad in ["d**2*m/12", "omega_0^2 <= 2 lambda^2", "lim_{gamma->oo}",
+                "single_axis.resonance() is None", "`eom_without_fdot2`", "$\\gamma$1"]:
+        assert _leaks(f"h\nh\n| {bad} |"), bad
+    assert not _leaks("h\nh\n| $\\lambda^2 \\le \\omega_0^2$ and $x_1$ |")
+
+
+def test_tables_are_typeset_math_only(collected):
+    records, remarks = collected
+    assert _leaks(errata.table(records)) == []
+    assert _leaks(errata.remarks_table(remarks)) == []
+
+
+def test_tables_convert_without_a_warning_and_have_one_row_each(collected):
+    records, remarks = collected
+    for rows, text in ((records, errata.table(records)), (remarks, errata.remarks_table(remarks))):
+        report.pandoc(["-f", "markdown", "-t", "typst"], text)  # raises on any warning
+        html = report.pandoc(["-f", "markdown", "-t", "html", "--mathml"], text)
+        assert html.count("<tr") == len(rows) + 1
+        assert "$" not in html
+
+
+@pytest.mark.parametrize("raw, cell", [
+    (r"a $x|y|$ b", r"a $x\vert y\vert$ b"),
+    ("f_2 * g", r"f\_2 \* g"),
+    ("$x$2", "$x$ 2"),
 ])
-def test_cells(raw, cell):
-    assert errata.cell(raw) == cell
+def test_markdown_cells(raw, cell):
+    assert errata.markdown(raw) == cell
 
 
-def test_a_whole_table_converts_without_a_warning():
-    rows = [{"where": "Eq. (3)", "seed": r"\omega_0 = \sqrt{10}\ \text{Hz}", "corrected": "a_b | c",
-             "how": "check `x_y`: 2 < 3"}]
-    report.pandoc(["-f", "markdown", "-t", "typst"], errata.table(rows))  # raises on any warning
+# --- the computations, against independent expectations ------------------------------------
+
+
+def test_single_axis_misprints():
+    assert cs.kinetic_energy()["passed"] and cs.lagrangian()["passed"]
+    assert cs.kinetic_energy()["gap"] == r"\frac{\dot{f}^{2} m}{2}"
+    # eq. (25) as printed: the operator multiplies it by ω₀² − λ² (worked by hand).
+    r = cs.underdamped_solution()
+    assert r["passed"] and r["factor"] == r"- \lambda^{2} + \omega_{0}^{2}"
+    assert cs.phase_range()["passed"]
+
+
+def test_three_roots_at_a_source_pair():
+    r = cs.stationary_points((1.0, 2.5))
+    # γ² = ω₀⁴/(ω₀² − 2λ²) = 1/(1 − 12.5): γ = ±i/√11.5.
+    assert r["n_real"] == "1" and float(r["imag"]) == pytest.approx(1 / math.sqrt(11.5), abs=1e-3)
+    assert not cs.stationary_points((5.0, 0.5))["passed"]  # ω₀² > 2λ²: three real roots
+
+
+def test_stiff_limit():
+    r = cs.stiff_limit()
+    assert (r["lim_A"], r["lim_scaled"], r["passed"]) == ("0", "F", True)
+
+
+def test_resonance_pairs_counted_by_hand():
+    # ω₀ = 1, 5, 10 against λ = 0.5, 2.5, 5: ω₀² ≤ 2λ² for (1, 2.5), (1, 5), (5, 5).
+    r = cs.resonance_pairs([1, 25, 100], [0.5, 2.5, 5], 1)
+    assert (r["n_none"], r["n"]) == ("3", "9") and r["pairs"] == "(1, 2.5), (1, 5), (5, 5)"
+
+
+def test_polynomial_drive():
+    assert cs.polynomial_stop()["passed"]
+    # f₂ = A(1 − 1/(t⁴ + 1)); 1/(t⁴ + 1) ≈ t⁻⁴ − t⁻⁸, whose second derivative is 20 t⁻⁶ + ...
+    assert cs.polynomial_split()["tail"] == "- 20 A"
+    assert cs.h_cancels()["passed"]
+
+
+def _gamma_max_scan(zeta, tol, n=2_000_001):
+    x = np.linspace(1e-9, 4.0, n)
+    r = 1 / np.sqrt((1 - x**2) ** 2 + (2 * zeta * x) ** 2)
+    return x[np.argmax(np.abs(r - 1) > tol)]
+
+
+@pytest.mark.parametrize("zeta", [0.0, 0.05, 0.3, 0.58, 0.6, 0.707, 1.0, 3.0])
+@pytest.mark.parametrize("tol", [0.01, 0.05, 0.1])
+def test_exact_gamma_max_against_a_scan(zeta, tol):
+    assert cl.gamma_max_exact(zeta, tol) == pytest.approx(_gamma_max_scan(zeta, tol), abs=4e-6)
+
+
+def test_zeta_opt_is_where_the_peak_touches_the_band():
+    for tol in E_LIST:
+        z = cl.zeta_opt(tol)
+        assert 1 / (2 * z * math.sqrt(1 - z**2)) == pytest.approx(1 + tol, rel=1e-12)
+
+
+def test_linearity_claims():
+    assert cl.percentage()["value"] == "0.05"
+    for f in (cl.absolute_value, cl.series_order, cl.tolerance_letter, cl.recovery,
+              cl.low_frequency):
+        assert f()["passed"], f.__name__
+    assert cl.tolerance_letter()["rest"] == "- E + N"
+
+
+def test_upper_bound_counts_distinct_cases():
+    # ζ = 0.5 and 0.05 (twice each as given) with 2ζ² < 1: two distinct ζ times two E.
+    r = cl.upper_bound([0.5, 0.5, 0.05, 0.05, 1.0], [0.01, 0.1])
+    assert r["n"] == "4"
+    above = sum(cl.gamma_max_series(z, e) > _gamma_max_scan(z, e)
+                for z in (0.5, 0.05) for e in (0.01, 0.1))
+    assert r["above"] == str(above)
+
+
+def test_inverse_lambda_only_for_heavy_damping():
+    r = cl.inverse_lambda(0.05)
+    assert float(r["log_slope"]) == pytest.approx(-1, abs=1e-3) and r["passed"]
+
+
+def test_damping_range_rises_then_falls():
+    r = cl.damping_range(0.05)
+    rising = [float(x) for x in r["rising"].split(", ")]
+    falling = [float(x) for x in r["falling"].split(", ")]
+    assert rising == sorted(rising) and falling == sorted(falling, reverse=True)
+    assert float(r["zeta_opt"]) == pytest.approx(cl.zeta_opt(0.05), abs=1e-3)
+
+
+def test_recovery_time_constants_by_hand():
+    # 1/σ with σ = ζ − √(ζ² − 1) (ω₀ = 1): ζ = 2 gives 1/(2 − √3) = 2 + √3.
+    taus = [float(x) for x in cl.recovery()["taus"].split(", ")]
+    assert taus[1] == pytest.approx(2 + math.sqrt(3), rel=1e-3)
+    assert taus == sorted(taus)
+
+
+def test_dual_axis_claims():
+    for f in (cd.inertia, cd.dissipation_of_lengths, cd.rotation_energy, cd.partial_derivative,
+              cd.vertices_complete, cd.half_diagonal, cd.theta_precedence, cd.angular_velocity):
+        assert f()["passed"], f.__name__
+
+
+def test_stiffness_with_and_without_the_square():
+    # By hand: Σ k eⱼeⱼᵀ = 2k·1 with the square; without it, Σ k (1 − eⱼeⱼᵀ)/(2ℓ₀) = (k/ℓ₀)·1.
+    r = cd.square_dropped(10)
+    assert float(r["k_full"]) == 20
+    assert float(r["k_printed"]) == pytest.approx(10 / (1 / math.sqrt(2) - 0.3), rel=1e-2)
+
+
+def test_natural_frequencies_by_hand():
+    r = cd.natural_frequencies(10)
+    assert float(r["omega"]) == pytest.approx(math.sqrt(20), abs=1e-3)
+    assert float(r["hz"]) == pytest.approx(math.sqrt(20) / (2 * math.pi), abs=1e-3)
+
+
+def test_dual_axis_damping_and_turning():
+    r = cd.damping_rate()
+    assert r["C"] == "2 c" and r["decay"] == r"\frac{c}{m}"
+    assert cd.turning_packaging()["passed"]
+    # A check that can fail: a packaging turned about a point off its centre would stretch
+    # the springs; here, moving the mass off-centre by q₁ stretches them at once.
+    stretched = [lj.subs({cd.Q[0]: sm.Rational(1, 10), cd.Q[1]: 0, cd.Q[2]: 0})
+                 for lj in cd.lengths()]
+    rest = cd.h / sm.sqrt(2) - cd.d
+    values = {**cd.SOURCE_DEVICE, cd.theta: 0}
+    assert any(abs(float((lj - rest).subs(values))) > 1e-3 for lj in stretched)

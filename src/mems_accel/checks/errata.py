@@ -8,13 +8,17 @@ quotation alone (``compute: quotation``) are confirmed by the test suite, which 
 quotation in the source report's text.
 """
 
-import importlib
 import re
 from dataclasses import dataclass
 from pathlib import Path
 
 import yaml
 
+# Imported by name (not looked up at run time) so that the workflow sees the dependency.
+from mems_accel.checks import claims_dual_axis, claims_linearity, claims_single_axis
+
+MODULES = {m.__name__.rsplit(".", 1)[-1]: m
+           for m in (claims_single_axis, claims_dual_axis, claims_linearity)}
 DATA = Path(__file__).with_name("errata.yaml")
 CLASSES = ("error", "ambiguity", "typo")
 _VALUE = re.compile(r"\[\[(\w+)\]\]")
@@ -70,7 +74,7 @@ def _compute(entry, args):
     if entry["compute"] == "quotation":
         return {"passed": True}
     module, name = entry["compute"].split(":")
-    function = getattr(importlib.import_module(f"mems_accel.checks.{module}"), name)
+    function = getattr(MODULES[module], name)
     return function(*(args[a] for a in entry.get("args", [])))
 
 

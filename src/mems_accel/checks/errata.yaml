@@ -274,7 +274,7 @@ errata:
     The fragment restates the end of the "Revolving" line above it (both found verbatim in
     the source text by the tests) and contradicts $\theta(t) = t/2\pi$ just before it.
   compute: quotation
-  also: ['$g(t) = g_0\sin(\gamma t), \theta(t) = 0$ for all t.']
+  also: ['Revolving: $f(t) = F\cos(\gamma t), g(t) = g_0\sin(\gamma t), \theta(t) = 0$ for all t.']
 
 - id: phrase-portraits
   where: source Figs. 10–12 captions
