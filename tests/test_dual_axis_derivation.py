@@ -115,7 +115,8 @@ def test_square_inertia_by_integration():
     I = claims_dual_axis.square_inertia(claims_dual_axis.d)
     assert sm.simplify(I - claims_dual_axis.m * (sm.sqrt(2) * claims_dual_axis.d) ** 2 / 6) == 0
     # ... and it is the inertia the derivation uses.
-    assert sm.simplify(I.subs({claims_dual_axis.m: da.m, claims_dual_axis.d: da.d}) - da.INERTIA) == 0
+    same_symbols = {claims_dual_axis.m: da.m, claims_dual_axis.d: da.d}
+    assert sm.simplify(I.subs(same_symbols) - da.INERTIA) == 0
 
 
 def test_generated_energy_and_lengths_at_rest():

@@ -129,7 +129,7 @@ def test_hand_written_import_edges():
         return {p.relative_to(pkg).as_posix() for p in deps.closure([ROOT / STEPS[step].notebook], src)}
 
     assert {"single_axis.py", "forcing.py", "_validate.py"} <= closure_of("single_axis_sinusoidal")
-    assert "forcing.py" in closure_of("single_axis_polynomial")  # once missing from a hand-kept list
+    assert "forcing.py" in closure_of("single_axis_polynomial")  # once missed by a hand-kept list
     # The errata's data file sits beside their module; their computations are imported by name.
     assert {"checks/errata.py", "checks/errata.yaml", "checks/claims_single_axis.py",
             "checks/claims_dual_axis.py", "checks/claims_linearity.py"} <= closure_of("errata")

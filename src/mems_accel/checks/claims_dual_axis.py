@@ -160,18 +160,19 @@ def theta_precedence():
 
 
 def angular_velocity():
-    """After source eq. (9): Ω_z = d(q₃ + θ)/dt is a rate of turning; for θ = t/(2π) it is constant."""
+    """After source eq. (9): Ω_z = d(q₃ + θ)/dt is a rate of turning, constant for θ = t/(2π)."""
     omega_z = sm.diff(t / (2 * sm.pi), t)
     return {"omega_z": sm.latex(omega_z), "passed": bool(not omega_z.has(t))}
 
 
 def damping_rate():
-    """Source §2.3.1 "λ = 0": the dual axis is damped by c; at rest its translations decay at c/m."""
+    """Source §2.3.1 "λ = 0": the dual axis is damped by c; its translations decay at c/m."""
     rates = [sm.Matrix([lj.diff(qi) for qi in Q]) for lj in lengths()]
     F = sum(c * (g.dot(sm.Matrix(QD))) ** 2 / 2 for g in rates)  # ℓ̇ⱼ = ∇ℓⱼ · q̇, f = g = θ = 0
     C = _hessian(F.subs(c, 1), QD, SOURCE_DEVICE)  # per unit c
     # m q̈ + C q̇ + K q = 0 decays at C/(2m) per translation: with C = 2c, at c/m.
-    return {"C": sm.latex(sm.nsimplify(C[0, 0]) * c), "decay": sm.latex(sm.nsimplify(C[0, 0] / 2) * c / m),
+    per_c = sm.nsimplify(C[0, 0])
+    return {"C": sm.latex(per_c * c), "decay": sm.latex(per_c / 2 * c / m),
             "passed": bool(np.allclose(C, np.diag([2.0, 2.0, 0.0]), atol=1e-12))}
 
 
