@@ -10,7 +10,6 @@
 
 # %% tags=["parameters"]
 # Defaults for working by hand; under the workflow an injected cell takes this one's place.
-from mems_accel.derivation import presentation
 from mems_accel.pipeline.notebook import defaults
 
 workflow = False  # the workflow's injected cell sets True
@@ -22,6 +21,7 @@ import time
 import numpy as np
 from IPython.display import Math, display
 
+from mems_accel.derivation import presentation
 from mems_accel import dual_axis
 from mems_accel.derivation import dual_axis as da
 from mems_accel.pipeline import codegen

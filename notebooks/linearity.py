@@ -11,7 +11,6 @@
 
 # %% tags=["parameters"]
 # Defaults for working by hand; under the workflow an injected cell takes this one's place.
-from mems_accel.derivation import presentation
 from mems_accel.pipeline.notebook import defaults
 
 workflow = False  # the workflow's injected cell sets True
@@ -23,6 +22,7 @@ import csv
 import numpy as np
 from matplotlib.lines import Line2D
 
+from mems_accel.derivation import presentation
 from mems_accel import linearity
 from mems_accel.figures import plotting, style
 from mems_accel.derivation import linearity as derivation

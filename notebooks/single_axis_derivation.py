@@ -9,7 +9,6 @@
 
 # %% tags=["parameters"]
 # Defaults for working by hand; under the workflow an injected cell takes this one's place.
-from mems_accel.derivation import presentation
 from mems_accel.pipeline.notebook import defaults
 
 workflow = False  # the workflow's injected cell sets True
@@ -19,6 +18,7 @@ params, inputs, outputs = defaults("single_axis_derivation")
 import sympy as sm
 from IPython.display import Math, display
 
+from mems_accel.derivation import presentation
 from mems_accel.derivation import single_axis as sa
 from mems_accel.pipeline.results import write_json
 
