@@ -24,8 +24,11 @@ dual_axis:
   revolving_spinning: {gammas: [1.0, 5.0], t_end: 4.0}
   damped: {c: [0.0, 1.0], q0: [0.1, 0.05, 0.3], t_end: 4.0}
   animation: {gamma: 5.0, frames: 4, fps: 4, snapshot_time: 1.0}
+  nonlinearity: {amplitudes: [0.002, 0.004, 0.032, 0.128], t_end: 4.0, fit_max: 0.005}
+  cross_axis: {mismatch: [0.0, 0.1, 0.5]}
 sweep:
-  default: {k: [10.0], c: [3.0]}
+  default: {k: [10.0], c: [3.0], F: [0.01, 1.0]}
+  linear_limit_rtol: 1.0e-2
   n_t: 401
   n_scan: 5
-  xtol: 1.0e-2
+  xtol: 1.0e-3

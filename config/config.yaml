@@ -43,6 +43,16 @@ dual_axis:
   revolving_spinning: {gammas: [1.0, 5.0], t_end: 20.0}
   damped: {c: [0.0, 0.2, 1.0], q0: [0.1, 0.05, 0.3], t_end: 20.0}
   animation: {gamma: 5.0, frames: 60, fps: 8, snapshot_time: 2.0}
+  nonlinearity:             # free releases at rest: departure of the path from a line
+    amplitudes: [0.001, 0.002, 0.004, 0.008, 0.016, 0.032, 0.064, 0.128]  # |q(0)| [m]
+    direction: 22.5         # release direction from the q1 axis [deg], between axis and diagonal
+    t_end: 8.0              # run length [s]
+    fit_max: 0.01           # the power law is fitted to amplitudes up to this [m]
+    exponent_tolerance: 0.05  # largest admitted |fitted − expected exponent| [1]
+  cross_axis:               # unequal springs: k2 = k4 = k(1 + ε), k1 = k3 = k
+    mismatch: [0.0, 0.01, 0.02, 0.05, 0.1, 0.2, 0.5]  # ε [1]
+    acceleration: 0.01      # packaging acceleration of the static check [m/s²]
+    agreement_target: 1.0e-4  # largest admitted relative linear-versus-nonlinear difference
 
 realistic:
   device: ADXL1005
@@ -56,18 +66,24 @@ realistic:
 
 sweep:
   size: default             # default: the small grid below; large: the enlarged grid
-  default: {k: [10.0, 40.0], c: [1.0, 3.0]}
-  large: {k: [5.0, 10.0, 20.0, 40.0, 80.0], c: [0.5, 1.0, 2.0, 3.0, 4.0, 6.0]}
+  # γ_max/ω_t depends on ζ = c/(m ω_t) and F/h only (k sets the time scale): one k suffices
+  # for the default grid; the large one repeats the ζ values at other k.
+  default: {k: [10.0], c: [1.0, 3.0], F: [0.001, 0.01, 0.1, 1.0]}
+  large:
+    k: [5.0, 10.0, 20.0, 40.0, 80.0]
+    c: [0.5, 1.0, 2.0, 3.0, 4.0, 6.0]
+    F: [0.001, 0.003, 0.01, 0.03, 0.1, 0.3, 1.0]
   E: 0.05                   # linearity band
+  linear_limit_rtol: 1.0e-3 # at the smallest F, γ_max must match the single axis to this
   m: 1.0
   h: 1.0
   d: 0.3
   rtol: 1.0e-8
-  atol: 1.0e-10
+  atol: 1.0e-10             # per metre of F: the orbit scales with the drive
   n_t: 2001
   settle_periods: 2.0       # wait the longer of these many periods ...
   settle_decay: 6.0         # ... and these many decay times 1/λ before measuring the orbit
   scan_min: 0.1             # scan γ/ω_t from here ...
   scan_max: 1.5             # ... to here
   n_scan: 15
-  xtol: 1.0e-3              # γ_max to this fraction of ω_t
+  xtol: 1.0e-5              # γ_max to this fraction of ω_t

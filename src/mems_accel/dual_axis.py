@@ -1,4 +1,4 @@
-"""Dual-axis accelerometer (seed §2.3, §3.2): simulation, linearisation and diagnostics.
+"""Dual-axis accelerometer (source report §2.3, §3.2): simulation and diagnostics.
 
 The equations come from :mod:`mems_accel.derivation.dual_axis` (Lagrange, code-generated);
 :func:`numpy_rhs` is an independent, hand-written Newton–Euler implementation of the same model
@@ -7,12 +7,15 @@ used as a cross-check and benchmark.  State vector ``x = [q1, q2, q3, q̇1, q̇2
 [rad] the rotation of the proof mass relative to the packaging.  Parameter vector
 ``p = [k1, k2, k3, k4, m, h, d, c]`` (N/m ×4, kg, m, m, N s/m).
 
-Packaging motions (seed §2.3.1, F = g0 = 1 m):
+Packaging motions (source report §2.3.1, there with F = g0 = 1 m):
 
 * ``stationary``: f = g = θ = 0;
-* ``revolving``: f = F cos γt, g = g0 sin γt, θ = 0;
-* ``revolving_spinning``: as revolving, and θ = t/(2π) (the seed's "t/2π"; see
-  ``seed_errata()``, id ``theta``).
+* ``revolving``: f = F cos γt, g = F sin γt, θ = 0 (amplitude `F` an argument);
+* ``revolving_spinning``: as revolving, and θ = t/(2π) (the source report's "t/2π"; see
+  its errata, id ``theta``).
+
+The device's defaults and geometry come from :mod:`mems_accel.device`; the linearisation and
+the other analyses are in :mod:`mems_accel.dual_axis_analysis`.
 """
 
 import functools
@@ -21,10 +24,11 @@ from dataclasses import dataclass
 
 import numpy as np
 from scipy.integrate import solve_ivp
-from scipy.linalg import eigh
 
+from mems_accel import device
 from mems_accel._validate import positive as _positive
 from mems_accel._validate import times
+from mems_accel.device import parameters, vertices_at  # re-exported: this module's API
 
 _GENERATED = []  # the generated functions handed over by use_generated(), if any
 
@@ -50,10 +54,9 @@ def numeric():
 
 
 MOTIONS = ("stationary", "revolving", "revolving_spinning")
-REVOLUTION_X = 1.0  # F, amplitude of f(t) [m]
-REVOLUTION_Y = 1.0  # g0, amplitude of g(t) [m]
+REVOLUTION = 1.0  # the source report's revolution amplitude F = g0 of f(t) and g(t) [m]
 SPIN_RATE = 1 / (2 * math.pi)  # θ̇ of revolving_spinning [rad/s]
-PSI = np.array([-1.0, 1.0, 3.0, 5.0]) * np.pi / 4  # vertex angles ψ_j in the body frames [rad]
+PSI = device.PSI  # vertex angles ψ_j in the body frames [rad]
 
 
 # ---------------------------------------------------------------------------------------------
@@ -61,40 +64,10 @@ PSI = np.array([-1.0, 1.0, 3.0, 5.0]) * np.pi / 4  # vertex angles ψ_j in the b
 # ---------------------------------------------------------------------------------------------
 
 
-def _nonnegative(name, value):
-    """`value` as a float array, checked finite and ≥ 0 (k may be one value or four)."""
-    value = np.asarray(value, dtype=float)
-    if not np.all(np.isfinite(value)) or np.any(value < 0):
-        raise ValueError(f"`{name}` must be non-negative, got {value.tolist()}")
-    return value
-
-
-def _springs(k):
-    """Spring constants as a tuple of four floats (a scalar means four equal springs)."""
-    k = _nonnegative("k", k)
-    if k.ndim == 0:
-        return (float(k),) * 4
-    if k.shape != (4,):
-        raise ValueError(f"`k` must be a scalar or 4 values, got shape {k.shape}")
-    return tuple(k.tolist())
-
-
-def parameters(k=10.0, m=1.0, h=1.0, d=0.3, c=0.0):
-    """Validated parameter vector p = [k1, k2, k3, k4, m, h, d, c], shape (8,)."""
-    k = _springs(k)
-    m, h, d = _positive("m", m), _positive("h", h), _positive("d", d)
-    if d >= h / math.sqrt(2):
-        # The rest length h/√2 − d must be positive: the proof mass must fit in the packaging.
-        raise ValueError(f"`d` must be less than h/√2 = {h / math.sqrt(2):.6g}, got {d:g}")
-    c = float(_nonnegative("c", c))
-    return np.array([*k, m, h, d, c])
-
-
-def _vector3(name, value):
-    """`value` as a float array of shape (3,)."""
-    value = np.asarray(value, dtype=float)
-    if value.shape != (3,) or not np.all(np.isfinite(value)):
-        raise ValueError(f"`{name}` must be 3 finite values, got shape {value.shape}")
+def _nonnegative_float(name, value):
+    value = float(value)
+    if not (math.isfinite(value) and value >= 0):
+        raise ValueError(f"`{name}` must be finite and non-negative, got {value}")
     return value
 
 
@@ -103,7 +76,7 @@ def _vector3(name, value):
 # ---------------------------------------------------------------------------------------------
 
 
-def kinematics(motion, gamma=1.0):
+def kinematics(motion, gamma=1.0, F=REVOLUTION):
     """Prescribed motion of the packaging as a function of time.
 
     Parameters
@@ -111,6 +84,8 @@ def kinematics(motion, gamma=1.0):
     motion : {"stationary", "revolving", "revolving_spinning"}
     gamma : float
         Revolution frequency γ [rad/s].
+    F : float
+        Revolution amplitude [m]: f = F cos γt, g = F sin γt (the source report has F = 1).
 
     Returns
     -------
@@ -123,10 +98,10 @@ def kinematics(motion, gamma=1.0):
     gamma = float(gamma)
     if not math.isfinite(gamma):
         raise ValueError(f"`gamma` must be finite, got {gamma}")
+    F = G = float(_nonnegative_float("F", F))
     if motion == "stationary":
         return lambda t: (0.0,) * 9
     spin = SPIN_RATE if motion == "revolving_spinning" else 0.0
-    F, G = REVOLUTION_X, REVOLUTION_Y
 
     def r(t):
         cs, sn = math.cos(gamma * t), math.sin(gamma * t)
@@ -136,9 +111,9 @@ def kinematics(motion, gamma=1.0):
     return r
 
 
-def _kinematics_array(motion, gamma, t):
+def _kinematics_array(motion, gamma, t, F=REVOLUTION):
     """The 9 prescribed quantities at times `t`, shape (9,) + shape(t)."""
-    r = kinematics(motion, gamma)
+    r = kinematics(motion, gamma, F)
     t = np.asarray(t, dtype=float)
     return np.array([r(ti) for ti in t.ravel()]).T.reshape((9,) + t.shape)
 
@@ -148,22 +123,7 @@ def _kinematics_array(motion, gamma, t):
 # ---------------------------------------------------------------------------------------------
 
 
-def _geometry(q, r, h, d):
-    """Vertex offsets and spring vectors, vectorised over springs (axis 1) and states (axes 2…).
-
-    Returns ``rho_a`` (α_j − r_cm), ``rho_b`` (β_j − packaging centre) and ``spring`` (β_j − α_j),
-    each shape (2, 4) + shape(state).
-    """
-    q = np.asarray(q, dtype=float)
-    angle_a = np.add.outer(PSI, r[2] + q[2])
-    angle_b = np.add.outer(PSI, r[2] + np.zeros_like(q[2]))  # θ broadcast to the states' shape
-    rho_a = d * np.array([np.cos(angle_a), np.sin(angle_a)])
-    rho_b = h / math.sqrt(2) * np.array([np.cos(angle_b), np.sin(angle_b)])
-    spring = rho_b - rho_a - np.expand_dims(q[:2], 1)
-    return rho_a, rho_b, spring
-
-
-def numpy_rhs(t, x, p, motion="stationary", gamma=1.0):
+def numpy_rhs(t, x, p, motion="stationary", gamma=1.0, F=REVOLUTION):
     """Hand-written Newton–Euler right-hand side in NumPy (independent of SymPy).
 
     Parameters
@@ -174,7 +134,7 @@ def numpy_rhs(t, x, p, motion="stationary", gamma=1.0):
         State [q1, q2, q3, q̇1, q̇2, q̇3].
     p : array_like, shape (8,)
         Parameters [k1, k2, k3, k4, m, h, d, c].
-    motion, gamma
+    motion, gamma, F
         Packaging motion, as in :func:`kinematics`.
 
     Returns
@@ -184,9 +144,9 @@ def numpy_rhs(t, x, p, motion="stationary", gamma=1.0):
     """
     x = np.asarray(x, dtype=float)
     if np.ndim(t):
-        r = _kinematics_array(motion, gamma, t)
+        r = _kinematics_array(motion, gamma, t, F)
     else:
-        r = np.array(kinematics(motion, gamma)(t))
+        r = np.array(kinematics(motion, gamma, F)(t))
     return _newton_euler(x, r, np.asarray(p, dtype=float))
 
 
@@ -194,28 +154,29 @@ def _newton_euler(x, r, p):
     """dx/dt from the spring-damper forces and torques; `r` shape (9,) + shape(state)."""
     k, (m, h, d, c) = p[:4], p[4:]
     q, u = x[:3], x[3:]
-    rho_a, rho_b, spring = _geometry(q, r, h, d)
+    rho_a, rho_b, spring = device.geometry(q, r, h, d)
     ell = np.hypot(spring[0], spring[1])
     e = spring / ell  # unit vectors from α_j to β_j
     # Relative vertex velocity β̇ − α̇ = θ̇ ẑ×ρ_b − (θ̇ + q̇3) ẑ×ρ_a − [q̇1, q̇2]  (ḟ, ġ cancel).
     perp_a, perp_b = np.array([-rho_a[1], rho_a[0]]), np.array([-rho_b[1], rho_b[0]])
     v_rel = r[5] * perp_b - (r[5] + u[2]) * perp_a - np.expand_dims(u[:2], 1)
     ell_dot = np.sum(e * v_rel, axis=0)
-    tension = k.reshape((4,) + (1,) * (ell.ndim - 1)) * (ell - (h / math.sqrt(2) - d)) + c * ell_dot
+    stretch = ell - device.rest_length(h, d)
+    tension = k.reshape((4,) + (1,) * (ell.ndim - 1)) * stretch + c * ell_dot
     force = tension * e  # on each proof-mass vertex, shape (2, 4, …)
     total = force.sum(axis=1)
     torque = np.sum(rho_a[0] * force[1] - rho_a[1] * force[0], axis=0)
-    inertia = m * d**2 / 3
+    inertia = device.inertia(m, d)
     acc = np.array([total[0] / m - r[6], total[1] / m - r[7], torque / inertia - r[8]])
     return np.concatenate([u, acc])
 
 
-def make_rhs(motion="stationary", gamma=1.0, backend="generated"):
+def make_rhs(motion="stationary", gamma=1.0, backend="generated", F=REVOLUTION):
     """Right-hand side ``rhs(t, x, p)`` for :func:`scipy.integrate.solve_ivp`.
 
     Parameters
     ----------
-    motion, gamma
+    motion, gamma, F
         Packaging motion, as in :func:`kinematics`.
     backend : {"generated", "numpy"}
         ``generated``: SymPy-lambdified mass matrix and forcing, M(q) q̈ = F solved with
@@ -226,7 +187,7 @@ def make_rhs(motion="stationary", gamma=1.0, backend="generated"):
     callable
         ``rhs(t, x, p)`` with `x` shape (6,), `p` shape (8,) → dx/dt, shape (6,).
     """
-    r_of_t = kinematics(motion, gamma)
+    r_of_t = kinematics(motion, gamma, F)
     if backend == "numpy":
         return lambda t, x, p: _newton_euler(x, np.array(r_of_t(t)), p)
     if backend != "generated":
@@ -280,6 +241,7 @@ class DualAxisResult:
 
     motion: str
     gamma: float
+    F: float  # revolution amplitude [m]
     p: np.ndarray  # shape (8,): k1..k4, m, h, d, c
     t: np.ndarray
     q: np.ndarray
@@ -300,7 +262,7 @@ class DualAxisResult:
 def _diagnostics(q, r, p):
     """Spring lengths and breakdown flags along a trajectory; `q` (3, n), `r` (9, n)."""
     h, d = p[5], p[6]
-    rho_a, rho_b, spring = _geometry(q, r, h, d)
+    rho_a, rho_b, spring = device.geometry(q, r, h, d)
     lengths = np.hypot(spring[0], spring[1])
     # Vertices relative to the packaging centre, turned into the packaging frame (by −θ).
     vx, vy = rho_a[0] + q[0], rho_a[1] + q[1]
@@ -313,8 +275,8 @@ def _diagnostics(q, r, p):
     return lengths, outside, collapsed
 
 
-def simulate(motion, t, q0=(0, 0, 0), qdot0=(0, 0, 0), gamma=1.0, k=10.0, m=1.0, h=1.0, d=0.3,
-             c=0.0, rtol=1e-10, atol=1e-12):
+def simulate(motion, t, q0=(0, 0, 0), qdot0=(0, 0, 0), gamma=1.0, k=device.K, m=device.M,
+             h=device.H, d=device.D, c=0.0, rtol=1e-10, atol=1e-12, F=REVOLUTION):
     """Integrate the dual-axis equations of motion with DOP853.
 
     Parameters
@@ -334,6 +296,8 @@ def simulate(motion, t, q0=(0, 0, 0), qdot0=(0, 0, 0), gamma=1.0, k=10.0, m=1.0,
         damping coefficient of each spring [N s/m].
     rtol, atol : float
         Tolerances of :func:`scipy.integrate.solve_ivp`.
+    F : float
+        Revolution amplitude [m] (unused when stationary).
 
     Returns
     -------
@@ -348,10 +312,10 @@ def simulate(motion, t, q0=(0, 0, 0), qdot0=(0, 0, 0), gamma=1.0, k=10.0, m=1.0,
     """
     p = parameters(k, m, h, d, c)
     t = times("t", t)
-    x0 = np.concatenate([_vector3("q0", q0), _vector3("qdot0", qdot0)])
+    x0 = np.concatenate([device.vector3("q0", q0), device.vector3("qdot0", qdot0)])
     rtol, atol = _positive("rtol", rtol), _positive("atol", atol)
-    rhs = make_rhs(motion, gamma)  # validates motion and gamma
-    case = f"motion {motion!r} (gamma={gamma:g})"
+    rhs = make_rhs(motion, gamma, F=F)  # validates motion, gamma and F
+    case = f"motion {motion!r} (gamma={gamma:g}, F={F:g})"
     try:
         sol = solve_ivp(rhs, (t[0], t[-1]), x0, method="DOP853", t_eval=t, args=(p,),
                         rtol=rtol, atol=atol)
@@ -359,12 +323,13 @@ def simulate(motion, t, q0=(0, 0, 0), qdot0=(0, 0, 0), gamma=1.0, k=10.0, m=1.0,
         raise RuntimeError(f"solve_ivp failed for {case}: a spring length reached zero") from exc
     if not sol.success or sol.y.shape != (6, t.size):
         raise RuntimeError(f"solve_ivp failed for {case}: {sol.message}")
-    r = _kinematics_array(motion, gamma, t)
+    r = _kinematics_array(motion, gamma, t, F)
     lengths, outside, collapsed = _diagnostics(sol.y[:3], r, p)
     broken = np.flatnonzero(outside | collapsed)
     return DualAxisResult(
         motion=motion,
         gamma=float(gamma),
+        F=float(F),
         p=_readonly(p),
         t=_readonly(t),
         q=_readonly(sol.y[:3]),
@@ -396,75 +361,20 @@ def energy(result):
         raise ValueError(f"`result` must come from a stationary run, got motion {result.motion!r}")
     k, (m, h, d, _) = result.p[:4], result.p[4:]
     u1, u2, u3 = result.qdot
-    kinetic = 0.5 * m * (u1**2 + u2**2) + 0.5 * (m * d**2 / 3) * u3**2
-    potential = 0.5 * np.sum(k[:, None] * (result.lengths - (h / math.sqrt(2) - d)) ** 2, axis=0)
+    kinetic = 0.5 * m * (u1**2 + u2**2) + 0.5 * device.inertia(m, d) * u3**2
+    stretch = result.lengths - device.rest_length(h, d)
+    potential = 0.5 * np.sum(k[:, None] * stretch**2, axis=0)
     return kinetic + potential
 
 
-def natural_frequencies(k=10.0, m=1.0, h=1.0, d=0.3):
-    """Angular natural frequencies of the model linearised at rest (stationary packaging).
+def natural_frequencies(k=device.K, m=device.M, h=device.H, d=device.D):
+    """Angular natural frequencies [rad/s] at rest, shape (3,), ascending.
 
-    Solves K v = ω² M v with M the mass matrix and K the Hessian of U at q = 0, both from the
-    SymPy derivation.  For equal springs the answer is √(2k/m) twice (translation: two springs
-    along each diagonal, Σ k e eᵀ = 2k·1) and 0 (rotation: the springs are radial and
-    unstressed at rest, so the restoring torque is cubic in q3); see
-    ``derivation.dual_axis.stiffness_at_rest`` for the hand calculation.
-
-    Parameters
-    ----------
-    k : float or array_like, shape (4,)
-        Spring constants [N/m].
-    m, h, d : float
-        Proof mass [kg], packaging width [m], centre-to-vertex distance [m].
-
-    Returns
-    -------
-    ndarray, shape (3,)
-        ω [rad/s], ascending.
+    See :func:`mems_accel.dual_axis_analysis.natural_frequencies`.
     """
-    p = parameters(k, m, h, d, 0.0)
-    K = np.array(_stiffness_function()(p), dtype=float)
-    M = numeric().mass_matrix([0.0, 0.0, 0.0], p.tolist())
-    lam = eigh(K, M, eigvals_only=True)
-    # Round-off can make the zero eigenvalue slightly negative; anything larger is a real error.
-    scale = np.max(np.abs(lam))
-    if np.any(lam < -1e-12 * scale):
-        raise RuntimeError(f"negative stiffness eigenvalue at rest: {lam}")
-    return np.sqrt(np.clip(lam, 0.0, None))
+    from mems_accel import dual_axis_analysis  # it builds on this module
 
-
-@functools.lru_cache(maxsize=None)
-def _stiffness_function():
-    """Lambdified Hessian of U at rest, built on first use: ``K(p)`` → shape (3, 3)."""
-    import sympy as sm
-
-    from mems_accel.derivation import dual_axis as derivation
-
-    return sm.lambdify([derivation.P], derivation.stiffness_at_rest())
-
-
-def vertices_at(q, packaging=(0.0, 0.0, 0.0), h=1.0, d=0.3):
-    """Proof-mass and packaging vertices for coordinates `q` (shape (3,)) and packaging pose.
-
-    Parameters
-    ----------
-    q : array_like, shape (3,)
-        q₁, q₂ [m] and q₃ [rad].
-    packaging : array_like, shape (3,)
-        The packaging's centre f, g [m] and orientation θ [rad].
-
-    Returns
-    -------
-    alpha, beta : ndarray, shape (2, 4)
-        α_j and β_j of seed eq (16)–(19) [m]; spring j joins alpha[:, j] to beta[:, j].
-    """
-    q = _vector3("q", q)
-    f, g, theta = _vector3("packaging", packaging)
-    r = np.zeros(9)
-    r[2] = theta
-    rho_a, rho_b, _ = _geometry(q, r, h, d)
-    centre = np.array([f, g])
-    return (centre + q[:2])[:, None] + rho_a, centre[:, None] + rho_b
+    return dual_axis_analysis.natural_frequencies(k, m, h, d)
 
 
 def vertices(result, index):

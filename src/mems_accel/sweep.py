@@ -3,76 +3,136 @@
 Defined as for the single axis: with the packaging revolving, f = F cos γt, g = F sin γt,
 the proof mass's steady orbit has radius R(γ), and the device reads acceleration linearly at
 γ while |R ω_t²/(γ²F) − 1| ≤ E, with ω_t = √(2k/m) the translational natural frequency of
-the linearised model.  γ_max is the first γ where that fails.  Each grid point (k, c) is one
-workflow job; linearised, the dual axis is the single axis with ω₀ = ω_t and λ = c/m (four
-dampers along the diagonals), which gives the comparison.
+the linearised model.  γ_max is the first γ where that fails.  Linearised, the dual axis is
+the single axis with ω₀ = ω_t and λ = c/m (four dampers along the diagonals), so as F → 0
+γ_max tends to the single axis's value; at finite F/h the excursions are nonlinear.
 
-The workflow runs each point through :mod:`mems_accel.pipeline.sweep_point`.
+Every solve records whether the model stayed physical (no proof-mass vertex outside the
+packaging, no spring through zero length): a γ_max found on a broken-down orbit is not a
+device result.  Each grid point (k, c, F) is one workflow job, run through
+:mod:`mems_accel.pipeline.sweep_point`.
 """
 
 import math
+from dataclasses import dataclass
+from typing import NamedTuple
 
 import numpy as np
 from scipy.optimize import brentq
 
-from mems_accel import dual_axis, linearity, single_axis
-
-F = dual_axis.REVOLUTION_X  # amplitude of the revolving packaging motion [m]
+from mems_accel import device, dual_axis, linearity, single_axis
 
 
-def _linear_orbit(omega_t, lam, gamma):
+def _linear_orbit(omega_t, lam, gamma, F):
     """State on the linear steady orbit at t = 0: starting there leaves only nonlinear transients."""
     A = single_axis.amplitude(omega_t, lam, gamma, F=F)
     phi = single_axis.phase(omega_t, lam, gamma)
-    return (A * math.cos(phi), -A * math.sin(phi), 0.0), (A * gamma * math.sin(phi), A * gamma * math.cos(phi), 0.0)
+    q0 = (A * math.cos(phi), -A * math.sin(phi), 0.0)
+    return q0, (A * gamma * math.sin(phi), A * gamma * math.cos(phi), 0.0)
 
 
-def orbit_ratio(gamma, k, c, spec, m=1.0, h=1.0, d=0.3):
-    """R ω_t²/(γ²F) of the steady orbit at forcing frequency `gamma`: 1 means perfectly linear."""
-    omega_t, lam = math.sqrt(2 * k / m), c / m
+class OrbitSolve(NamedTuple):
+    """One steady-orbit solve: ratio R ω_t²/(γ²F) [1], breakdown flag, largest |q₃| [rad]."""
+
+    ratio: float
+    broken_down: bool
+    max_rotation: float
+
+
+def orbit_ratio(gamma, k, c, F, spec, m=device.M, h=device.H, d=device.D):
+    """R ω_t²/(γ²F) of the steady orbit at forcing frequency `gamma` [rad/s].
+
+    Parameters
+    ----------
+    gamma, k, c, F : float
+        Forcing frequency [rad/s], spring constant [N/m], damping of each spring [N s/m] and
+        revolution amplitude [m].
+    spec : dict
+        The sweep section of the config (``settle_periods``, ``settle_decay``, ``n_t``,
+        ``rtol``, ``atol``).
+
+    Returns
+    -------
+    OrbitSolve
+        ``ratio`` (1 means perfectly linear), ``broken_down`` (the model left its physical
+        range somewhere along the run) and ``max_rotation``, the largest |q₃| [rad]: the
+        rotation has no linear stiffness or damping, so even a small drive turns the mass.
+    """
+    omega_t, lam = device.translational_frequency(k, m), c / m
     period = 2 * math.pi / gamma
     settle = max(spec["settle_periods"] * period, spec["settle_decay"] / lam)
     t = np.linspace(0.0, settle + period, spec["n_t"])
-    q0, qdot0 = _linear_orbit(omega_t, lam, gamma)
-    run = dual_axis.simulate("revolving", t, q0=q0, qdot0=qdot0, gamma=gamma, k=k, m=m, h=h, d=d, c=c,
-                             rtol=spec["rtol"], atol=spec["atol"])
+    q0, qdot0 = _linear_orbit(omega_t, lam, gamma, F)
+    # atol in proportion to F: the orbit's size scales with the drive.
+    run = dual_axis.simulate("revolving", t, q0=q0, qdot0=qdot0, gamma=gamma, k=k, m=m, h=h,
+                             d=d, c=c, F=F, rtol=spec["rtol"], atol=spec["atol"] * F)
     last = run.t >= settle
     radius = float(np.sqrt(np.mean(run.q[0, last] ** 2 + run.q[1, last] ** 2)))
-    return radius * omega_t**2 / (gamma**2 * F), run.broken_down
+    ratio = radius * omega_t**2 / (gamma**2 * F)
+    return OrbitSolve(ratio, run.broken_down, float(np.max(np.abs(run.q[2]))))
 
 
-def gamma_max(k, c, spec, m=1.0, h=1.0, d=0.3):
-    """First γ with |ratio − 1| = E: a scan in γ/ω_t, then Brent's method on the bracket."""
-    omega_t, E = math.sqrt(2 * k / m), spec["E"]
-    solves = 0
+@dataclass(frozen=True)
+class GammaMax:
+    """γ_max of one grid point and the record of every solve that found it.
+
+    Attributes
+    ----------
+    gamma_max : float or None
+        [rad/s]; None if the orbit stayed within E over the whole scan.
+    physical : bool
+        No solve at γ ≤ γ_max broke down, the one at γ_max included.
+    solves : tuple of (float, OrbitSolve)
+        (γ [rad/s], its solve) for each solve, in order.
+    """
+
+    gamma_max: float | None
+    physical: bool
+    solves: tuple
+
+
+def gamma_max(k, c, F, spec, m=device.M, h=device.H, d=device.D):
+    """First γ with |ratio − 1| = E: a scan in γ/ω_t, then Brent's method on the bracket.
+
+    `F` is the revolution amplitude [m]; `spec` the sweep section of the config (``E``,
+    ``scan_min``, ``scan_max``, ``n_scan``, ``xtol`` and those of :func:`orbit_ratio`).
+    Returns a :class:`GammaMax`.
+    """
+    omega_t, E = device.translational_frequency(k, m), spec["E"]
+    solves = []
 
     def excess(gamma):
-        nonlocal solves
-        solves += 1
-        return abs(orbit_ratio(gamma, k, c, spec, m, h, d)[0] - 1) - E
+        solve = orbit_ratio(gamma, k, c, F, spec, m, h, d)
+        solves.append((float(gamma), solve))
+        return abs(solve.ratio - 1) - E
 
     scan = omega_t * np.linspace(spec["scan_min"], spec["scan_max"], spec["n_scan"])
     previous = None
     for gamma in scan:
-        value = excess(gamma)
-        if value > 0:
+        if excess(gamma) > 0:
             if previous is None:
-                raise RuntimeError(f"k={k:g}, c={c:g}: already outside E at the lowest scanned frequency")
+                raise RuntimeError(f"k={k:g}, c={c:g}, F={F:g}: already outside E at the "
+                                   "lowest scanned frequency")
             root = brentq(excess, previous, gamma, xtol=spec["xtol"] * omega_t)
-            return root, solves
+            excess(root)  # the breakdown flag at γ_max itself
+            physical = not any(s.broken_down for g, s in solves if g <= root)
+            return GammaMax(float(root), physical, tuple(solves))
         previous = gamma
-    return None, solves  # linear over the whole scanned range
+    return GammaMax(None, not any(s.broken_down for _, s in solves), tuple(solves))
 
 
-def run_point(k, c, spec):
-    """Everything the sweep records for one grid point."""
-    m = spec["m"]
-    omega_t, lam = math.sqrt(2 * k / m), c / m
-    g_dual, solves = gamma_max(k, c, spec, m=m, h=spec["h"], d=spec["d"])
-    g_single = float(linearity.gamma_max_exact(omega_t, lam, spec["E"]))
+def run_point(k, c, F, spec):
+    """Everything the sweep records for one grid point (k [N/m], c [N s/m], F [m])."""
+    m, h = spec["m"], spec["h"]
+    omega_t, lam = device.translational_frequency(k, m), c / m
+    found = gamma_max(k, c, F, spec, m=m, h=h, d=spec["d"])
+    g_dual, g_single = found.gamma_max, float(linearity.gamma_max_exact(omega_t, lam, spec["E"]))
     return {
-        "k": k, "c": c, "E": spec["E"], "omega_t": omega_t, "lam": lam, "zeta": lam / omega_t,
+        "k": k, "c": c, "F": F, "F_over_h": F / h, "E": spec["E"], "omega_t": omega_t,
+        "lam": lam, "zeta": lam / omega_t,
         "gamma_max_dual": g_dual, "gamma_max_single": g_single,
         "relative_difference": None if g_dual is None else (g_dual - g_single) / g_single,
-        "solves": solves,
+        "physical": found.physical,
+        "max_rotation": max(s.max_rotation for g, s in found.solves if g <= (g_dual or math.inf)),
+        "solves": [{"gamma": g, **s._asdict()} for g, s in found.solves],
     }

@@ -66,16 +66,16 @@ def relative_if_inside(path, base=None):
     return path.relative_to(base) if path.is_relative_to(base) else path
 
 
-def sweep_point(k, c):
-    """Result file of the dual-axis sweep at spring constant `k` and damping `c`.
+def sweep_point(k, c, F):
+    """Result file of the dual-axis sweep at spring constant `k`, damping `c`, amplitude `F`.
 
     Numbers are written with ``%g``; strings (Snakemake's ``"{k}"`` wildcards) pass as they are.
     """
-    name = "k{}_c{}.json".format(*(x if isinstance(x, str) else f"{x:g}" for x in (k, c)))
+    name = "k{}_c{}_F{}.json".format(*(x if isinstance(x, str) else f"{x:g}" for x in (k, c, F)))
     return RESULTS / "sweep" / "points" / name
 
 
 def sweep_grid(spec):
-    """The (k, c) points of the sweep section of the config: its default grid or its large one."""
+    """The (k, c, F) points of the sweep section of the config: its default grid or its large one."""
     grid = spec["large"] if spec["size"] == "large" else spec["default"]
-    return [(float(k), float(c)) for k in grid["k"] for c in grid["c"]]
+    return [(float(k), float(c), float(F)) for k in grid["k"] for c in grid["c"] for F in grid["F"]]

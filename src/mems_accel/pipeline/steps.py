@@ -76,6 +76,11 @@ STEPS = {
                      **_figures("dual_axis_stationary.png", "dual_axis_revolving.png",
                                 "dual_axis_revolving_spinning_slow.png",
                                 "dual_axis_revolving_spinning_fast.png", "dual_axis_damped.png")}),
+        Step("dual_axis_analysis", ("dual_axis",),
+             input={"numeric": NUMERIC},
+             output={**_results("dual_axis_analysis", "numbers.json"),
+                     **_figures("dual_axis_readout.png", "dual_axis_path_departure.png",
+                                "dual_axis_cross_axis.png")}),
         Step("dual_axis_animation", ("dual_axis",),
              input={"numeric": NUMERIC},
              output={**_results("dual_axis_animation", "numbers.json"),
@@ -114,7 +119,7 @@ def inputs_of(step, config):
 
     files = dict(step.input)
     if POINTS in files:
-        files[POINTS] = [sweep_point(k, c) for k, c in sweep_grid(config["sweep"])]
+        files[POINTS] = [sweep_point(*point) for point in sweep_grid(config["sweep"])]
     return files
 
 

@@ -2,7 +2,8 @@
 
 Command line (what the sweep rule calls)::
 
-    python -m mems_accel.pipeline.sweep_point --k K --c C --spec JSON --numeric FILE --out FILE
+    python -m mems_accel.pipeline.sweep_point --k K --c C --F F --spec JSON --numeric FILE \
+        --out FILE
 """
 
 import argparse
@@ -18,16 +19,19 @@ def main(argv=None):
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--k", type=float, required=True, help="spring constant [N/m]")
     parser.add_argument("--c", type=float, required=True, help="damping constant [N s/m]")
+    parser.add_argument("--F", type=float, required=True, help="revolution amplitude [m]")
     parser.add_argument("--spec", required=True, help="the sweep section of the config, as JSON")
     parser.add_argument("--numeric", required=True, help="the generated dual-axis code")
     parser.add_argument("--out", required=True, help="where to write the point's result")
     args = parser.parse_args(argv)
     codegen.load_dual_axis(args.numeric, required=True)
-    print(f"sweep point k={args.k:g} N/m, c={args.c:g} N s/m ...", file=sys.stderr, flush=True)
-    result = sweep.run_point(args.k, args.c, json.loads(args.spec))
+    print(f"sweep point k={args.k:g} N/m, c={args.c:g} N s/m, F={args.F:g} m ...",
+          file=sys.stderr, flush=True)
+    result = sweep.run_point(args.k, args.c, args.F, json.loads(args.spec))
     write_json(args.out, result)
-    print(f"  gamma_max = {result['gamma_max_dual']} rad/s after {result['solves']} solves",
-          file=sys.stderr)
+    state = "physical" if result["physical"] else "model broken down"
+    print(f"  gamma_max = {result['gamma_max_dual']} rad/s ({state}) after "
+          f"{len(result['solves'])} solves", file=sys.stderr)
     return 0
 
 

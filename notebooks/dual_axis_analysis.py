@@ -1,0 +1,224 @@
+# %% [markdown]
+# # Dual-axis accelerometer: what the model says beyond its trajectories
+#
+# Five questions the source report answers by assertion, answered here by computation:
+# what a readout fixed to the turning packaging measures; whether turning the packaging drives
+# the proof mass's translation at all; why the free paths at rest curve, and how that scales
+# with the release amplitude; how unequal springs couple the two axes; and what the linearised
+# model says about the rotational mode and the breakdown of the fast revolving case.
+
+# %% tags=["parameters"]
+# Defaults for working by hand; under the workflow an injected cell takes this one's place.
+from mems_accel.pipeline.notebook import defaults
+
+workflow = False  # the workflow's injected cell sets True
+params, inputs, outputs = defaults("dual_axis_analysis")
+
+# %%
+import math
+
+import numpy as np
+
+from mems_accel import device, dual_axis
+from mems_accel import dual_axis_analysis as analysis
+from mems_accel.figures import plotting, style
+from mems_accel.pipeline import codegen
+from mems_accel.pipeline.results import fixed, sci, write_json
+
+codegen.load_dual_axis(inputs["numeric"], required=workflow)  # the derivation step's code
+
+p = params["dual_axis"]
+model = {key: p[key] for key in ("k", "m", "h", "d")}
+tol = {"rtol": p["rtol"], "atol": p["atol"]}
+numbers = {}
+omega_t = device.translational_frequency(p["k"], p["m"])
+
+# %% [markdown]
+# ## Turning the packaging does not drive the translation at linear order
+# The Jacobian of the accelerations at rest, taken by central differences of the hand-written
+# Newton–Euler forces, with unequal springs and damping so that no symmetry hides a term.
+# The packaging's turn θ, its rate and its angular acceleration enter q̈₁, q̈₂ with zero
+# coefficients; its translation enters with −1, as for the single axis.
+
+# %%
+c_check = 0.5  # N s/m
+p_check = device.parameters(k=[p["k"], 1.3 * p["k"], 0.8 * p["k"], 1.1 * p["k"]], m=p["m"],
+                            h=p["h"], d=p["d"], c=c_check)
+state_jac, drive_jac = analysis.linear_jacobians(p_check)
+turn_coupling = float(np.max(np.abs(drive_jac[:2, [2, 5, 8]])))
+shift_coupling = float(np.max(np.abs(drive_jac[:2, [6, 7]])))
+rot_damping = float(abs(state_jac[2, 5]))
+print("∂(q̈1, q̈2)/∂(θ, θ̇, θ̈):\n", drive_jac[:2, [2, 5, 8]])
+print("∂(q̈1, q̈2)/∂(f̈, g̈):\n", drive_jac[:2, [6, 7]])
+print("rotational damping ∂q̈3/∂q̇3:", state_jac[2, 5])
+assert turn_coupling <= 1e-6 * shift_coupling, drive_jac
+numbers.update({
+    "turn_coupling": f"${sci(turn_coupling)}$" if turn_coupling else "0",
+    "shift_coupling": fixed(shift_coupling, 3),
+})
+
+# %% [markdown]
+# ## What a readout fixed to the packaging measures
+# $q_1, q_2$ are in the inertial axes.  A sensor fixed to the packaging reads the same
+# displacement in its own axes, $R^\mathsf{T}(\theta)\,q$: for the revolving-and-turning cases
+# the packaging's reading turns with $\theta$.  The inertial displacement changes too, but
+# only through nonlinearity: nothing holds the mass's orientation at linear order, so it lags
+# the turning packaging, the springs twist, and their stretch alters the stiffness.  An accelerometer measures the specific force in its own axes;
+# the acceleration in the inertial axes needs the orientation as well.
+
+# %%
+rs = p["revolving_spinning"]
+t = np.linspace(0.0, rs["t_end"], p["n_t"])
+turning = {g: dual_axis.simulate("revolving_spinning", t, gamma=g, **model, **tol)
+           for g in rs["gammas"]}
+slow, fast = min(turning), max(turning)
+straight = dual_axis.simulate("revolving", t, gamma=slow, **model, **tol)
+reading = {g: analysis.packaging_readout(r) for g, r in turning.items()}
+scale = float(np.max(np.hypot(*straight.q[:2])))
+inertial_change = float(np.max(np.hypot(*(turning[slow].q[:2] - straight.q[:2])))) / scale
+readout_change = float(np.max(np.hypot(*(reading[slow] - turning[slow].q[:2])))) / scale
+
+fig, axes = style.figure(2, 2, figsize=(7.2, 4.6), sharex=True)
+for row, g in enumerate((slow, fast)):
+    run, read = turning[g], reading[g]
+    end = run.t.size if run.breakdown_time is None else np.searchsorted(run.t, run.breakdown_time)
+    for col, label in enumerate(("1", "2")):
+        ax = axes[row, col]
+        ax.plot(run.t[:end], run.q[col, :end], color="0.55", lw=0.9, label="inertial $q$")
+        ax.plot(run.t[:end], read[col, :end], color=plotting.CASE_COLORS[col], lw=1.1,
+                label=r"packaging $R^\mathsf{T}(\theta)q$")
+        ax.set_ylabel(rf"component {label} [m]")
+        ax.set_title(rf"$\gamma = {g:g}$ rad/s", fontsize=8)
+    if run.breakdown_time is not None:
+        plotting.note(axes[row, 1], f"model breaks down at t = {run.breakdown_time:.2f} s")
+for ax in axes[1]:
+    ax.set_xlabel(r"$t$ [s]")
+axes[0, 0].legend(fontsize=7)
+fig.tight_layout()
+style.savefig(fig, outputs["dual_axis_readout"])
+twist = float(np.max(np.abs(turning[slow].q[2])))  # the mass lags the turn: q3 ≈ −θ
+numbers.update({
+    "inertial_change": fixed(inertial_change, 2), "twist_max": fixed(twist, 2),
+    "readout_change": fixed(readout_change, 2),
+    "readout_gamma": f"{slow:g}", "readout_turn": fixed(float(turning[slow].packaging[2, -1]), 2),
+})
+
+# %% [markdown]
+# ## Why the free paths curve: geometric nonlinearity
+# Linearised, the stiffness is $2k\,\mathbf{1}$ in translation: isotropic, so a release from
+# rest moves on a straight line through the centre.  The forces are odd in $q$ (the springs
+# are symmetric under a half turn), so the first correction is cubic: relative to the linear
+# force it is of order $(a/\ell_0)^2$, and the departure from a line grows as $a^2$.
+
+# %%
+nl = p["nonlinearity"]
+direction = math.radians(nl["direction"])
+amplitudes = np.array(nl["amplitudes"])
+departure = np.array([analysis.path_departure(a, direction, nl["t_end"], p["n_t"], **model,
+                                              rtol=p["rtol"]) for a in amplitudes])
+small = amplitudes <= nl["fit_max"]
+exponent, prefactor = analysis.power_law(amplitudes[small], departure[small])
+print(f"departure ≈ {prefactor:.3g} a^{exponent:.4f}")
+assert abs(exponent - 2) <= nl["exponent_tolerance"], exponent
+st = p["stationary"]
+released = [float(np.hypot(*q0[:2])) for q0 in st["q0"]]
+runs = [dual_axis.simulate("stationary", np.linspace(0.0, st["t_end"], p["n_t"]), q0=q0,
+                           **model, **tol) for q0 in st["q0"]]
+release_departure = max(analysis.line_departure(r.q[:2]) for r in runs)
+a_percent = math.sqrt(0.01 / prefactor)  # where the fitted law reaches a 1 % departure
+
+fig, ax = style.figure(figsize=(4.6, 3.4))
+ax.loglog(amplitudes, departure, "o", color="C0", ms=4, label=f"release at {nl['direction']:g}°")
+fit = np.geomspace(amplitudes.min(), amplitudes.max(), 50)
+ax.loglog(fit, prefactor * fit**exponent, color="0.4", lw=0.9,
+          label=rf"fit ${prefactor:.3g}\,a^{{{exponent:.3f}}}$")
+for a in sorted(set(released)):
+    ax.axvline(a, color="C3", ls=":", lw=0.8)
+ax.axvline(released[0], color="C3", ls=":", lw=0.8, label="releases of the simulations")
+ax.set_xlabel(r"release amplitude $a$ [m]")
+ax.set_ylabel("departure from a straight line")
+ax.legend(fontsize=7)
+fig.tight_layout()
+style.savefig(fig, outputs["dual_axis_path_departure"])
+numbers.update({
+    "departure_exponent": fixed(exponent, 3), "departure_prefactor": f"{prefactor:.3g}",
+    "departure_exponent_tolerance": f"{nl['exponent_tolerance']:g}",
+    "departure_direction": f"{nl['direction']:g}",
+    "departure_one_percent_amplitude": fixed(a_percent, 3),
+    "release_min": fixed(min(released), 3), "release_max": fixed(max(released), 3),
+    "release_over_linear": f"{min(released) / a_percent:.1f}",
+    "release_departure_max": fixed(release_departure, 2), "t_release": f"{st['t_end']:g}",
+})
+
+# %% [markdown]
+# ## Cross-axis sensitivity with unequal springs
+# With $k_2 = k_4 = k(1 + \varepsilon)$ and $k_1 = k_3 = k$, the translational stiffness is
+# $K = k\,[[2 + \varepsilon, \varepsilon], [\varepsilon, 2 + \varepsilon]]$: an acceleration
+# along the packaging's $x$ axis also deflects the mass along $y$, by the fraction
+# $\varepsilon/(2 + \varepsilon)$.  Checked against the static equilibrium of the full
+# nonlinear forces under a small constant packaging acceleration.
+
+# %%
+ca = p["cross_axis"]
+mismatch = np.array(ca["mismatch"])
+springs = [[p["k"], p["k"] * (1 + e), p["k"], p["k"] * (1 + e)] for e in mismatch]
+linear = np.array([analysis.cross_axis_sensitivity(k, p["m"], p["h"], p["d"])[1]
+                   for k in springs])
+static = []
+for k in springs:
+    q, _ = analysis.static_deflection([ca["acceleration"], 0.0], k, p["m"], p["h"], p["d"])
+    static.append(abs(q[1] / q[0]))
+static = np.array(static)
+closed = mismatch / (2 + mismatch)
+nonzero = mismatch > 0
+agreement = float(np.max(np.abs(static[nonzero] / linear[nonzero] - 1)))
+print(f"linear vs nonlinear: {agreement:.2e}; linear vs closed form: "
+      f"{np.max(np.abs(linear - closed)):.2e}")
+assert agreement <= ca["agreement_target"], agreement
+assert np.allclose(linear, closed, rtol=1e-9, atol=1e-12)
+
+fig, ax = style.figure(figsize=(4.6, 3.4))
+ax.plot(100 * mismatch, 100 * linear, color="C0", lw=1.1, label="linearised stiffness")
+ax.plot(100 * mismatch, 100 * static, "o", color="C1", ms=4, mfc="none",
+        label="static equilibrium, nonlinear forces")
+ax.set_xlabel(r"spring mismatch $\varepsilon$ [%]")
+ax.set_ylabel("cross-axis sensitivity [%]")
+ax.legend(fontsize=7)
+fig.tight_layout()
+style.savefig(fig, outputs["dual_axis_cross_axis"])
+e_ref = float(mismatch[nonzero][np.argmin(np.abs(mismatch[nonzero] - 0.1))])
+numbers.update({
+    "cross_axis_agreement": f"${sci(agreement)}$",
+    "cross_axis_eps": f"{100 * e_ref:g}",
+    "cross_axis_at_eps": f"{100 * e_ref / (2 + e_ref):.2f} %",
+    "cross_axis_acceleration": f"{ca['acceleration']:g}",
+})
+
+# %% [markdown]
+# ## The rotational mode and the fast revolving case
+# The dampers act along the springs, which are radial at rest: a small turn of the mass
+# changes no spring length at first order, so it meets neither linear stiffness (ideal point
+# springs, unstressed at rest) nor linear damping.  The restoring torque is cubic,
+# $-\kappa_3 q_3^3$ with $\kappa_3 = 2kR^2d^2/\ell_0^2$, and its damping is of higher order
+# too: the turn decays slowly.  At $\gamma = 5$ rad/s the undamped linear orbit, of radius
+# $A/F = \gamma^2/|\omega_t^2 - \gamma^2|$, is several times the room inside the packaging.
+
+# %%
+kappa3 = analysis.rotational_cubic_stiffness(p["k"], p["h"], p["d"])
+q3 = 0.01
+torque = -dual_axis.numpy_rhs(0.0, [0, 0, q3, 0, 0, 0], device.parameters(**model))[5]
+kappa3_numeric = torque * device.inertia(p["m"], p["d"]) / q3**3
+assert abs(kappa3_numeric / kappa3 - 1) < 10 * q3**2, (kappa3, kappa3_numeric)
+K = analysis.stiffness_matrix(**model)
+orbit = analysis.orbit_amplitude(fast, p["k"], p["m"], 0.0)
+room = device.rest_length(p["h"], p["d"])
+numbers.update({
+    "rot_stiffness": f"${sci(abs(K[2, 2]))}$" if abs(K[2, 2]) > 0 else "0",
+    "rot_damping": f"${sci(rot_damping)}$" if rot_damping else "0",
+    "trans_damping_over_c": fixed(abs(state_jac[0, 3]) * p["m"] / c_check, 3),
+    "kappa3": fixed(kappa3, 3),
+    "fast_over_omega_t": fixed(fast / omega_t, 3), "omega_t": fixed(omega_t, 3),
+    "fast_orbit_over_F": fixed(orbit, 2), "rest_length": fixed(room, 3),
+    "fast_orbit_over_rest_length": f"{orbit * dual_axis.REVOLUTION / room:.1f}",
+})
+write_json(outputs["numbers"], numbers)

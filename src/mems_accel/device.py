@@ -1,0 +1,124 @@
+"""The dual-axis device: its default dimensions and the geometry that follows from them.
+
+Everything that must change together when the device changes lives here: the source report's
+defaults (k = 10 N/m, m = 1 kg, h = 1 m, d = 0.3 m), the corner angles, the spring rest length
+h/√2 − d and the moment of inertia m d²/3.  The numerical model (:mod:`mems_accel.dual_axis`)
+and the sweep (:mod:`mems_accel.sweep`) take their defaults and geometry from this module; the
+SymPy derivation (:mod:`mems_accel.derivation.dual_axis`) keeps the same forms symbolically, and
+a test checks that the two agree.
+"""
+
+import math
+
+import numpy as np
+
+from mems_accel._validate import positive as _positive
+
+# The source report's dual-axis device (§2.3, §3.2).
+K = 10.0  # spring constant of each of the four springs [N/m]
+M = 1.0  # proof mass [kg]
+H = 1.0  # packaging width [m]
+D = 0.3  # distance from the proof mass's centre to each of its vertices [m]
+
+PSI_QUARTERS = (-1, 1, 3, 5)  # vertex angles ψ_j in the body frames, in units of π/4
+PSI = np.array(PSI_QUARTERS) * np.pi / 4  # the same angles [rad]
+
+
+def corner_radius(h):
+    """Distance h/√2 [m] from the packaging's centre to each corner β_j."""
+    return h / math.sqrt(2)
+
+
+def rest_length(h, d):
+    """Rest length h/√2 − d [m] of every spring: each joins a vertex to the nearest corner."""
+    return corner_radius(h) - d
+
+
+def inertia(m, d):
+    """Moment of inertia m d²/3 [kg m²] of the square proof mass about its centre."""
+    return m * d**2 / 3
+
+
+def translational_frequency(k, m):
+    """ω_t = √(2k/m) [rad/s]: two springs along each diagonal give the stiffness 2k per axis."""
+    return math.sqrt(2 * k / m)
+
+
+def _nonnegative(name, value):
+    """`value` as a float array, checked finite and ≥ 0 (k may be one value or four)."""
+    value = np.asarray(value, dtype=float)
+    if not np.all(np.isfinite(value)) or np.any(value < 0):
+        raise ValueError(f"`{name}` must be non-negative, got {value.tolist()}")
+    return value
+
+
+def springs(k):
+    """Spring constants as a tuple of four floats (a scalar means four equal springs)."""
+    k = _nonnegative("k", k)
+    if k.ndim == 0:
+        return (float(k),) * 4
+    if k.shape != (4,):
+        raise ValueError(f"`k` must be a scalar or 4 values, got shape {k.shape}")
+    return tuple(k.tolist())
+
+
+def parameters(k=K, m=M, h=H, d=D, c=0.0):
+    """Validated parameter vector p = [k1, k2, k3, k4, m, h, d, c], shape (8,).
+
+    Units: N/m (×4), kg, m, m, N s/m.  Raises ValueError naming the offending argument.
+    """
+    k = springs(k)
+    m, h, d = _positive("m", m), _positive("h", h), _positive("d", d)
+    if rest_length(h, d) <= 0:
+        # The proof mass must fit in the packaging with springs of positive length.
+        raise ValueError(f"`d` must be less than h/√2 = {corner_radius(h):.6g}, got {d:g}")
+    c = float(_nonnegative("c", c))
+    return np.array([*k, m, h, d, c])
+
+
+def vector3(name, value):
+    """`value` as a float array of shape (3,)."""
+    value = np.asarray(value, dtype=float)
+    if value.shape != (3,) or not np.all(np.isfinite(value)):
+        raise ValueError(f"`{name}` must be 3 finite values, got shape {value.shape}")
+    return value
+
+
+def geometry(q, r, h, d):
+    """Vertex offsets and spring vectors, vectorised over springs (axis 1) and states (axes 2…).
+
+    Returns ``rho_a`` (α_j − r_cm), ``rho_b`` (β_j − packaging centre) and ``spring`` (β_j − α_j),
+    each shape (2, 4) + shape(state).
+    """
+    q = np.asarray(q, dtype=float)
+    angle_a = np.add.outer(PSI, r[2] + q[2])
+    angle_b = np.add.outer(PSI, r[2] + np.zeros_like(q[2]))  # θ broadcast to the states' shape
+    rho_a = d * np.array([np.cos(angle_a), np.sin(angle_a)])
+    rho_b = corner_radius(h) * np.array([np.cos(angle_b), np.sin(angle_b)])
+    spring = rho_b - rho_a - np.expand_dims(q[:2], 1)
+    return rho_a, rho_b, spring
+
+
+def vertices_at(q, packaging=(0.0, 0.0, 0.0), h=H, d=D):
+    """Proof-mass and packaging vertices for coordinates `q` (shape (3,)) and packaging pose.
+
+    Parameters
+    ----------
+    q : array_like, shape (3,)
+        q₁, q₂ [m] and q₃ [rad].
+    packaging : array_like, shape (3,)
+        The packaging's centre f, g [m] and orientation θ [rad].
+
+    Returns
+    -------
+    alpha, beta : ndarray, shape (2, 4)
+        α_j and β_j of the source report's eqs (16)–(19) [m]; spring j joins alpha[:, j] to
+        beta[:, j].
+    """
+    q = vector3("q", q)
+    f, g, theta = vector3("packaging", packaging)
+    r = np.zeros(9)
+    r[2] = theta
+    rho_a, rho_b, _ = geometry(q, r, h, d)
+    centre = np.array([f, g])
+    return (centre + q[:2])[:, None] + rho_a, centre[:, None] + rho_b

@@ -1,0 +1,212 @@
+"""Analyses of the dual-axis model beyond its simulation: linearisation, readout, paths.
+
+* :func:`stiffness_matrix`, :func:`natural_frequencies`: the model linearised at rest, from
+  the SymPy derivation (Hessian of U, mass matrix).
+* :func:`linear_jacobians`: the same linearisation taken independently, by central differences
+  of the hand-written Newton–Euler right-hand side, including the terms in the prescribed
+  packaging motion (this shows that a turning packaging does not drive q₁, q₂ at linear order,
+  and that the dampers give no linear rotational damping).
+* :func:`packaging_readout`: what a readout fixed to the packaging measures, Rᵀ(θ) [q₁, q₂].
+* :func:`cross_axis_sensitivity`, :func:`static_deflection`: the static response to a constant
+  packaging acceleration, linearised and from the full nonlinear forces.
+* :func:`path_departure`: how far a free release departs from a straight line.
+* :func:`rotational_cubic_stiffness`, :func:`orbit_amplitude`: closed forms quoted in the report.
+"""
+
+import functools
+import math
+
+import numpy as np
+from scipy.linalg import eigh
+from scipy.optimize import root
+
+from mems_accel import device, dual_axis
+from mems_accel import single_axis as sa
+
+N_PRESCRIBED = 9  # f, g, θ and their first and second derivatives
+
+
+@functools.lru_cache(maxsize=None)
+def _stiffness_function():
+    """Lambdified Hessian of U at rest, built on first use: ``K(p)`` → shape (3, 3)."""
+    import sympy as sm
+
+    from mems_accel.derivation import dual_axis as derivation
+
+    return sm.lambdify([derivation.P], derivation.stiffness_at_rest())
+
+
+def stiffness_matrix(k=device.K, m=device.M, h=device.H, d=device.D):
+    """Hessian of the potential energy at rest, shape (3, 3) [N/m, N/rad, N m/rad²]."""
+    p = device.parameters(k, m, h, d, 0.0)
+    return np.array(_stiffness_function()(p), dtype=float)
+
+
+def natural_frequencies(k=device.K, m=device.M, h=device.H, d=device.D):
+    """Angular natural frequencies of the model linearised at rest (stationary packaging).
+
+    Solves K v = ω² M v with M the mass matrix and K the Hessian of U at q = 0, both from the
+    SymPy derivation.  For equal springs the answer is √(2k/m) twice (translation: two springs
+    along each diagonal, Σ k e eᵀ = 2k·1) and 0 (rotation: the springs are radial and
+    unstressed at rest, so the restoring torque is cubic in q3).
+
+    Returns
+    -------
+    ndarray, shape (3,)
+        ω [rad/s], ascending.
+    """
+    p = device.parameters(k, m, h, d, 0.0)
+    K = stiffness_matrix(k, m, h, d)
+    M = dual_axis.numeric().mass_matrix([0.0, 0.0, 0.0], p.tolist())
+    lam = eigh(K, M, eigvals_only=True)
+    # Round-off can make the zero eigenvalue slightly negative; anything larger is a real error.
+    if np.any(lam < -1e-12 * np.max(np.abs(lam))):
+        raise RuntimeError(f"negative stiffness eigenvalue at rest: {lam}")
+    return np.sqrt(np.clip(lam, 0.0, None))
+
+
+def linear_jacobians(p, step=1e-6):
+    """Jacobians of the accelerations q̈ at rest, by central differences of Newton–Euler.
+
+    Parameters
+    ----------
+    p : array_like, shape (8,)
+        Parameters, as from :func:`mems_accel.device.parameters`.
+    step : float
+        Difference step, in the units of each perturbed quantity.
+
+    Returns
+    -------
+    state : ndarray, shape (3, 6)
+        ∂q̈/∂[q, q̇]; −M⁻¹K is its first three columns, −M⁻¹C the last three.
+    prescribed : ndarray, shape (3, 9)
+        ∂q̈/∂[f, g, θ, ḟ, ġ, θ̇, f̈, g̈, θ̈].
+    """
+    p = np.asarray(p, dtype=float)
+
+    def acc(x, r):
+        return dual_axis._newton_euler(x, r, p)[3:]
+
+    def columns(n, evaluate):
+        eye = np.eye(n) * step
+        return np.column_stack([(evaluate(e) - evaluate(-e)) / (2 * step) for e in eye])
+
+    zero_x, zero_r = np.zeros(6), np.zeros(N_PRESCRIBED)
+    return (columns(6, lambda e: acc(zero_x + e, zero_r)),
+            columns(N_PRESCRIBED, lambda e: acc(zero_x, zero_r + e)))
+
+
+def packaging_readout(result):
+    """What a readout fixed to the packaging measures: Rᵀ(θ) [q₁, q₂], shape (2, n) [m].
+
+    q₁, q₂ are the proof mass's displacement in the inertial axes; the packaging's axes are
+    those turned by θ, so the packaging sees the same vector turned back by −θ.
+    """
+    theta = result.packaging[2]
+    cos_t, sin_t = np.cos(theta), np.sin(theta)
+    q1, q2 = result.q[0], result.q[1]
+    return np.array([cos_t * q1 + sin_t * q2, -sin_t * q1 + cos_t * q2])
+
+
+def cross_axis_sensitivity(k=device.K, m=device.M, h=device.H, d=device.D):
+    """Static sensitivity of the linearised model, in the packaging's axes (θ = 0).
+
+    A constant packaging acceleration a gives m q̈ = −K_t q − m a, so q = S a with
+    S = −m K_t⁻¹ (K_t the translational block of :func:`stiffness_matrix`: at rest the torque
+    is not coupled to translation at linear order, whatever the springs).
+
+    Returns
+    -------
+    S : ndarray, shape (2, 2)
+        Displacement per acceleration [m per m/s² = s²].
+    cross : float
+        |S₂₁/S₁₁|: the q₂ reading per q₁ reading for an acceleration along x [1].
+    """
+    K = stiffness_matrix(k, m, h, d)
+    S = -m * np.linalg.inv(K[:2, :2])
+    return S, abs(S[1, 0] / S[0, 0])
+
+
+def static_deflection(a, k=device.K, m=device.M, h=device.H, d=device.D, xtol=1e-12):
+    """Equilibrium [q₁, q₂] (m) under a constant packaging acceleration `a` (shape (2,), m/s²).
+
+    Root of the full nonlinear Newton–Euler translational accelerations with q̇ = 0 and the
+    rotation held at q₃ = 0 (its torque is second order in q; returned for inspection).
+
+    Returns
+    -------
+    q : ndarray, shape (2,)
+    torque_acc : float
+        The angular acceleration left at the equilibrium [rad/s²].
+    """
+    p = device.parameters(k, m, h, d, 0.0)
+    r = np.zeros(N_PRESCRIBED)
+    r[6:8] = np.asarray(a, dtype=float)
+
+    def residual(q12):
+        return dual_axis._newton_euler(np.array([*q12, 0.0, 0.0, 0.0, 0.0]), r, p)[3:5]
+
+    guess = cross_axis_sensitivity(k, m, h, d)[0] @ r[6:8]
+    sol = root(residual, guess, method="hybr", options={"xtol": xtol})
+    if not sol.success:
+        raise RuntimeError(f"static equilibrium not found: {sol.message}")
+    x = np.array([*sol.x, 0.0, 0.0, 0.0, 0.0])
+    return sol.x, float(dual_axis._newton_euler(x, r, p)[5])
+
+
+def line_departure(xy):
+    """√(μ_min/μ_max) of the samples `xy` (shape (2, n), m) about the packaging centre [1].
+
+    μ are the eigenvalues of the second-moment matrix: 0 for points on a straight line through
+    the centre (the linear motion of a release from rest), 1 for a circle.
+    """
+    xy = np.asarray(xy, dtype=float)
+    mu = np.linalg.eigvalsh(xy @ xy.T / xy.shape[1])
+    return float(math.sqrt(max(mu[0], 0.0) / mu[1]))
+
+
+def path_departure(amplitude, direction, t_end, n_t=2001, k=device.K, m=device.M, h=device.H,
+                   d=device.D, rtol=1e-11):
+    """Departure from a straight line of a free release with the packaging at rest.
+
+    The mass starts at rest at `amplitude` [m] · (cos `direction`, sin `direction`) with
+    q₃ = 0, and runs over [0, `t_end`] s.  The departure is :func:`line_departure` of its
+    samples [q₁, q₂].
+
+    Returns
+    -------
+    float
+        Departure [1].
+    """
+    t = np.linspace(0.0, t_end, n_t)
+    q0 = (amplitude * math.cos(direction), amplitude * math.sin(direction), 0.0)
+    # atol in proportion to the amplitude: the departure is small at small amplitudes.
+    run = dual_axis.simulate("stationary", t, q0=q0, k=k, m=m, h=h, d=d, rtol=rtol,
+                             atol=rtol * amplitude * 1e-2)
+    return line_departure(run.q[:2])
+
+
+def power_law(x, y):
+    """Exponent and prefactor of y ≈ C xⁿ by least squares in log–log: returns (n, C)."""
+    n, log_c = np.polyfit(np.log(x), np.log(y), 1)
+    return float(n), float(np.exp(log_c))
+
+
+def rotational_cubic_stiffness(k=device.K, h=device.H, d=device.D):
+    """κ₃ of the restoring torque −κ₃ q₃³ at rest [N m/rad³], four equal springs.
+
+    A turn q₃ lengthens each spring by R d q₃²/(2ℓ₀) + O(q₃⁴) (R = h/√2, ℓ₀ = R − d), so
+    U ≈ 4 · ½ k (R d q₃²/(2ℓ₀))² and the torque −dU/dq₃ = −2 k R² d² q₃³/ℓ₀².
+    """
+    R, ell0 = device.corner_radius(h), device.rest_length(h, d)
+    return 2 * k * R**2 * d**2 / ell0**2
+
+
+def orbit_amplitude(gamma, k=device.K, m=device.M, c=0.0):
+    """Radius of the linear steady orbit per revolution amplitude, A/F [1].
+
+    The linearised dual axis is the single axis with ω₀ = ω_t = √(2k/m) and λ = c/m, so
+    A/F = γ²/√((ω_t² − γ²)² + (2λγ)²).
+    """
+    omega_t = device.translational_frequency(k, m)
+    return float(sa.amplitude(omega_t, c / m, gamma, F=1.0))
