@@ -78,7 +78,7 @@ scale = float(np.max(np.hypot(*straight.q[:2])))
 inertial_change = float(np.max(np.hypot(*(turning[slow].q[:2] - straight.q[:2])))) / scale
 readout_change = float(np.max(np.hypot(*(reading[slow] - turning[slow].q[:2])))) / scale
 
-fig, axes = style.figure(2, 2, figsize=(7.2, 4.6), sharex=True)
+fig, axes = style.figure(2, 2, figsize=(7.2, 4.6))
 for row, g in enumerate((slow, fast)):
     run, read = turning[g], reading[g]
     end = run.t.size if run.breakdown_time is None else np.searchsorted(run.t, run.breakdown_time)
@@ -89,16 +89,32 @@ for row, g in enumerate((slow, fast)):
                 label=r"packaging $R^\mathsf{T}(\theta)q$")
         ax.set_ylabel(rf"component {label} [m]")
         ax.set_title(rf"$\gamma = {g:g}$ rad/s", fontsize=8)
-    if run.breakdown_time is not None:
+    if run.breakdown_time is not None:  # drawn up to the breakdown only
         plotting.note(axes[row, 1], f"model breaks down at t = {run.breakdown_time:.2f} s")
-for ax in axes[1]:
+        for ax in axes[row]:
+            ax.set_xlim(0.0, 1.05 * run.breakdown_time)
+for ax in axes.ravel():
     ax.set_xlabel(r"$t$ [s]")
 axes[0, 0].legend(fontsize=7)
 fig.tight_layout()
 style.savefig(fig, outputs["dual_axis_readout"])
-twist = float(np.max(np.abs(turning[slow].q[2])))  # the mass lags the turn: q3 ≈ −θ
+twist = float(np.max(np.abs(turning[slow].q[2])))
+# The mass starts at rest in the inertial frame (q̇3 = −θ̇) while the packaging turns.
+at_rest = (0.0, 0.0, -dual_axis.SPIN_RATE)
+alone = dual_axis.simulate("revolving_spinning", t, qdot0=at_rest, gamma=slow, F=0.0, **model,
+                           **tol)
+alone_unequal = dual_axis.simulate("revolving_spinning", t, qdot0=at_rest, gamma=slow, F=0.0,
+                                   k=p_check[:4], m=p["m"], h=p["h"], d=p["d"], **tol)
+turn_alone = float(np.max(np.hypot(*alone.q[:2])))
+turn_alone_unequal = float(np.max(np.hypot(*alone_unequal.q[:2])))
+twist_unequal = float(np.max(np.abs(alone_unequal.q[2])))
+print(f"turned alone: max |q| = {turn_alone:.2e} m (equal springs), {turn_alone_unequal:.2e} m "
+      f"(unequal; twist {twist_unequal:.3f} rad)")
 numbers.update({
     "inertial_change": fixed(inertial_change, 2), "twist_max": fixed(twist, 2),
+    "turn_alone": f"${sci(turn_alone)}$" if turn_alone else "0",
+    "turn_alone_unequal": f"${sci(turn_alone_unequal)}$",
+    "twist_unequal": fixed(twist_unequal, 3),
     "readout_change": fixed(readout_change, 2),
     "readout_gamma": f"{slow:g}", "readout_turn": fixed(float(turning[slow].packaging[2, -1]), 2),
 })
@@ -220,5 +236,8 @@ numbers.update({
     "fast_over_omega_t": fixed(fast / omega_t, 3), "omega_t": fixed(omega_t, 3),
     "fast_orbit_over_F": fixed(orbit, 2), "rest_length": fixed(room, 3),
     "fast_orbit_over_rest_length": f"{orbit * dual_axis.REVOLUTION / room:.1f}",
+    # The linear quasi-static deflection Fγ²/ω_t², against the room: the first quarter
+    # period already asks for more travel than the springs' rest length.
+    "fast_static_over_rest_length": fixed(dual_axis.REVOLUTION * fast**2 / omega_t**2 / room, 2),
 })
 write_json(outputs["numbers"], numbers)
