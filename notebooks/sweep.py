@@ -1,12 +1,15 @@
 # %% [markdown]
 # # The dual-axis linear operating range over a design grid
 #
-# Each grid point $(k, c)$ was computed by its own workflow job: the revolving packaging
-# drives the proof mass around a steady orbit, and $\gamma_{max}$ is the first forcing
-# frequency at which the orbit's radius times $\omega_t^2/(\gamma^2F)$ leaves $1 \pm E$.  The
-# linearised dual axis is the single axis with $\omega_0 = \omega_t = \sqrt{2k/m}$ and
-# $\lambda = c/m$; the difference from that prediction is the effect of the large, nonlinear
-# excursions of the proof mass.
+# Each grid point $(k, c, F)$ was computed by its own workflow job: the revolving packaging,
+# $f = F\cos\gamma t$, $g = F\sin\gamma t$, drives the proof mass around a steady orbit, and
+# $\gamma_{max}$ is the first forcing frequency at which the orbit's radius times
+# $\omega_t^2/(\gamma^2F)$ leaves $1 \pm E$.  The linearised dual axis is the single axis with
+# $\omega_0 = \omega_t = \sqrt{2k/m}$ and $\lambda = c/m$, so as $F/h \to 0$ the dual axis's
+# $\gamma_{max}$ must tend to the single axis's.  At finite $F/h$ the excursions are
+# nonlinear, and at the largest drives the model can break down (a vertex of the proof mass
+# leaves the packaging, or a spring passes through zero length): such a point is no device
+# result, and is shown apart.
 
 # %% tags=["parameters"]
 # Defaults for working by hand; under the workflow an injected cell takes this one's place.
@@ -19,27 +22,61 @@ params, inputs, outputs = defaults("sweep")
 import numpy as np
 
 from mems_accel import linearity
-from mems_accel.pipeline import paths
 from mems_accel.figures import style
-from mems_accel.pipeline.results import fixed, read_json, write_json
+from mems_accel.pipeline.results import read_json, sci, write_json
 
 spec = params["sweep"]
 points = [read_json(path) for path in inputs["points"]]  # one file per grid point
 for p in points:
-    print(p)
+    print({key: p[key] for key in ("k", "c", "F", "zeta", "gamma_max_dual", "physical")})
+physical = [p for p in points if p["physical"] and p["gamma_max_dual"] is not None]
+broken = [p for p in points if not p["physical"]]
+
+# %% [markdown]
+# ## The linear limit
+# At the smallest drive of the grid every point must match the single axis to within
+# `linear_limit_rtol`: the model's linearisation, checked through the full nonlinear solver.
 
 # %%
-fig, ax = style.figure(figsize=(5.4, 3.4))
+F_min = min(p["F"] for p in points)
+limit = [p for p in points if p["F"] == F_min]
+assert all(p["physical"] and p["gamma_max_dual"] is not None for p in limit), limit
+limit_error = max(abs(p["relative_difference"]) for p in limit)
+print(f"at F/h = {F_min / spec['h']:g}: largest |γ_dual/γ_single − 1| = {limit_error:.2e}")
+assert limit_error <= spec["linear_limit_rtol"], (limit_error, spec["linear_limit_rtol"])
+
+# %%
+fig, (ax_z, ax_f) = style.figure(1, 2, figsize=(7.2, 3.2))
 zeta = np.linspace(0.01, 1.2, 400)
-ax.plot(zeta, linearity.gamma_max_exact(1.0, zeta, spec["E"]), color="0.4", lw=1.0,
-        label=f"single axis, exact ($E = {spec['E']:g}$)")
-for color, k in zip(("C0", "C1", "C2", "C3", "C4", "C5"), sorted({p["k"] for p in points})):
-    here = [p for p in points if p["k"] == k and p["gamma_max_dual"] is not None]
-    ax.plot([p["zeta"] for p in here], [p["gamma_max_dual"] / p["omega_t"] for p in here], "o",
-            color=color, ms=5, label=f"dual axis, $k = {k:g}$ N/m")
-ax.set_xlabel(r"$\zeta = c/(m\,\omega_t)$")
-ax.set_ylabel(r"$\gamma_{max}/\omega_t$")
-ax.legend(fontsize=7)
+ax_z.plot(zeta, linearity.gamma_max_exact(1.0, zeta, spec["E"]), color="0.4", lw=1.0,
+          label="single axis, exact")
+drives = sorted({p["F"] for p in points})
+colors = {F: f"C{i % 10}" for i, F in enumerate(drives)}
+for p in physical:
+    ax_z.plot(p["zeta"], p["gamma_max_dual"] / p["omega_t"], "o", color=colors[p["F"]], ms=4)
+for p in broken:
+    if p["gamma_max_dual"] is not None:
+        ax_z.plot(p["zeta"], p["gamma_max_dual"] / p["omega_t"], "x", color=colors[p["F"]], ms=6)
+for F in drives:
+    ax_z.plot([], [], "o", color=colors[F], ms=4, label=f"$F/h = {F / spec['h']:g}$")
+if broken:
+    ax_z.plot([], [], "x", color="0.3", label="model broken down")
+ax_z.set_xlabel(r"$\zeta = c/(m\,\omega_t)$")
+ax_z.set_ylabel(r"$\gamma_{max}/\omega_t$")
+ax_z.legend(fontsize=6)
+for i, zeta_value in enumerate(sorted({round(p["zeta"], 12) for p in points})):
+    here = sorted((p for p in points if round(p["zeta"], 12) == zeta_value and
+                   p["relative_difference"]), key=lambda p: p["F"])
+    ok = [p for p in here if p["physical"]]
+    ax_f.loglog([p["F_over_h"] for p in ok], [abs(p["relative_difference"]) for p in ok],
+                "o-", color=f"C{i}", ms=4, lw=0.9, label=rf"$\zeta = {zeta_value:.3g}$")
+    bad = [p for p in here if not p["physical"]]
+    ax_f.loglog([p["F_over_h"] for p in bad], [abs(p["relative_difference"]) for p in bad],
+                "x", color=f"C{i}", ms=7)
+ax_f.axhline(spec["linear_limit_rtol"], color="0.5", ls=":", lw=0.9, label="linear-limit check")
+ax_f.set_xlabel(r"drive $F/h$")
+ax_f.set_ylabel(r"$|\gamma_{max}/\gamma_{max,\,single} - 1|$")
+ax_f.legend(fontsize=6)
 fig.tight_layout()
 style.savefig(fig, outputs["dual_axis_gamma_max"])
 
@@ -49,20 +86,37 @@ def cell(x, digits=3):
     return "beyond scan" if x is None else f"{x:.{digits}g}"
 
 
-def percent(x):
-    return "n/a" if x is None else f"{100 * x:+.1f} %"
+def percent(p):
+    if p["relative_difference"] is None:
+        return "n/a"
+    text = f"{100 * p['relative_difference']:+.2f} %"
+    return text if p["physical"] else f"({text}, model broken down)"
 
 
-head = ("| $k$ [N/m] | $c$ [N s/m] | $\\zeta$ | $\\gamma_{max}$ dual [rad/s] | single axis [rad/s] "
-        "| difference |\n|---:|---:|---:|---:|---:|---:|")
+head = ("| $k$ [N/m] | $c$ [N s/m] | $\\zeta$ | $F/h$ | $\\gamma_{max}$ dual [rad/s] "
+        "| single axis [rad/s] | difference |\n|---:|---:|---:|---:|---:|---:|---:|")
 body = "\n".join(
-    f"| {p['k']:g} | {p['c']:g} | {p['zeta']:.3f} | {cell(p['gamma_max_dual'])} | {p['gamma_max_single']:.3g} "
-    f"| {percent(p['relative_difference'])} |"
-    for p in points)
-diffs = [abs(p["relative_difference"]) for p in points if p["relative_difference"] is not None]
+    f"| {p['k']:g} | {p['c']:g} | {p['zeta']:.3f} | {p['F_over_h']:g} "
+    f"| {cell(p['gamma_max_dual'])} | {p['gamma_max_single']:.3g} | {percent(p)} |"
+    for p in sorted(points, key=lambda p: (p["k"], p["c"], p["F"])))
 write_json(outputs["tables"], {"grid": head + "\n" + body})
+
+# %%
+F_max = max(p["F"] for p in points)
+largest = [p for p in physical if p["F"] == max(q["F"] for q in physical)]
+widest = max(largest, key=lambda p: abs(p["relative_difference"]))
+zetas = {round(p["zeta"], 12) for p in points}
 write_json(outputs["numbers"], {
-    "n_points": str(len(points)), "E": f"{spec['E']:g}",
-    "max_difference": f"{100 * max(diffs):.1f} %", "min_difference": f"{100 * min(diffs):.1f} %",
+    "n_points": str(len(points)), "n_physical": str(len(physical)), "n_broken": str(len(broken)),
+    "n_zeta": str(len(zetas)), "n_drives": str(len(drives)), "E": f"{spec['E']:g}",
+    "F_min_over_h": f"{F_min / spec['h']:g}", "F_max_over_h": f"{F_max / spec['h']:g}",
+    "linear_limit_error": f"${sci(limit_error)}$",
+    "linear_limit_rtol": f"${sci(spec['linear_limit_rtol'], 1)}$",
+    "largest_physical_F_over_h": f"{widest['F_over_h']:g}",
+    "largest_physical_difference": f"{100 * widest['relative_difference']:+.1f} %",
+    "largest_physical_zeta": f"{widest['zeta']:.3f}",
+    "broken_points": ", ".join(f"($\\zeta = {p['zeta']:.3f}$, $F/h = {p['F_over_h']:g}$)"
+                               for p in broken) or "none",
+    "max_rotation_broken": f"{max((p['max_rotation'] for p in broken), default=0.0):.2f}",
     "size": spec["size"],
 })

@@ -7,3 +7,7 @@ jobs: 2
 latency-wait: 5
 seconds-between-status-checks: 1  # a local stand-in answers at once
 rerun-incomplete: true
+# The sweep's points share the group "sweep" (rules/sweep.smk): up to this many go into one
+# submission, so N points become ⌈N/2⌉ scheduler jobs.
+group-components:
+  - "sweep=2"
