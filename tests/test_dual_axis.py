@@ -234,3 +234,132 @@ def test_integrator_failure_raises(monkeypatch):
     monkeypatch.setattr(da, "solve_ivp", lambda *args, **kwargs: Failed())
     with pytest.raises(RuntimeError, match="revolving_spinning.*step size"):
         da.simulate("revolving_spinning", T8, gamma=5.0)
+
+
+# --- device geometry, drive amplitude -------------------------------------------------------
+
+
+def test_device_geometry_is_the_derivation_s():
+    from mems_accel import device
+
+    values = {derivation.m: device.M, derivation.h: device.H, derivation.d: device.D}
+    assert float(derivation.ELL0.subs(values)) == pytest.approx(
+        device.rest_length(device.H, device.D), rel=1e-15)
+    assert float(derivation.INERTIA.subs(values)) == pytest.approx(
+        device.inertia(device.M, device.D), rel=1e-15)
+    np.testing.assert_allclose(device.PSI, [float(psi) for psi in derivation.PSI], rtol=1e-15)
+    assert SEED == dict(k=device.K, m=device.M, h=device.H, d=device.D)
+
+
+@pytest.mark.parametrize("F", [0.0, 0.01, 0.5])
+def test_kinematics_take_the_revolution_amplitude(F):
+    gamma, t = 1.3, 0.7
+    f, g, theta, fd, gd, _, fdd, gdd, _ = da.kinematics("revolving", gamma, F=F)(t)
+    c, s = math.cos(gamma * t), math.sin(gamma * t)
+    np.testing.assert_allclose([f, g, fd, gd, fdd, gdd],
+                               [F * c, F * s, -F * gamma * s, F * gamma * c,
+                                -F * gamma**2 * c, -F * gamma**2 * s], rtol=1e-15, atol=1e-17)
+    with pytest.raises(ValueError, match="`F`"):
+        da.kinematics("revolving", gamma, F=-1.0)
+
+
+def test_revolving_with_no_amplitude_is_stationary():
+    q0 = (0.05, 0.02, 0.1)
+    still = da.simulate("stationary", T8, q0=q0, **SEED)
+    moved = da.simulate("revolving", T8, q0=q0, gamma=2.0, F=0.0, **SEED)
+    assert _state_diff(still, moved) == 0.0
+
+
+# --- analyses ---------------------------------------------------------------------------------
+
+
+def test_linear_jacobians_match_the_hand_linearisation():
+    from mems_accel import dual_axis_analysis as an
+
+    m, c, k = 1.5, 0.4, [9.0, 12.0, 10.0, 11.0]
+    p = da.parameters(k=k, m=m, c=c, d=0.3)
+    state, drive = an.linear_jacobians(p)
+    # Hand: K_t = ½[[S, s], [s, S]], S = Σk, s = −k1 + k2 − k3 + k4; C_t = 2c·1; no rotational
+    # stiffness or damping (springs radial and unstressed at rest).
+    S, s = sum(k), -k[0] + k[1] - k[2] + k[3]
+    K = np.zeros((3, 3))
+    K[:2, :2] = 0.5 * np.array([[S, s], [s, S]])
+    Cm = np.diag([2 * c, 2 * c, 0.0])
+    M = np.diag([m, m, m * 0.3**2 / 3])
+    expected = -np.linalg.solve(M, np.hstack([K, Cm]))
+    np.testing.assert_allclose(state, expected, rtol=1e-6, atol=1e-6 * S / m)
+    # The packaging's translation enters as −f̈, −g̈; its turn not at all (θ̈ turns only q3).
+    expected_drive = np.zeros((3, 9))
+    expected_drive[[0, 1, 2], [6, 7, 8]] = -1.0
+    np.testing.assert_allclose(drive, expected_drive, atol=1e-8)
+
+
+def test_packaging_readout_turns_back_by_theta():
+    from types import SimpleNamespace
+
+    from mems_accel import dual_axis_analysis as an
+
+    theta = np.array([0.0, math.pi / 2, math.pi, 0.3])
+    q = np.array([[1.0, 1.0, 1.0, 2.0], [0.0, 0.0, 0.0, -1.0], [0.0] * 4])
+    result = SimpleNamespace(q=q, packaging=np.vstack([np.zeros((2, 4)), theta]))
+    reading = an.packaging_readout(result)
+    # Hand: the x axis seen from axes turned by π/2 is −y, by π it is −x.
+    np.testing.assert_allclose(reading[:, :3], [[1.0, 0.0, -1.0], [0.0, -1.0, 0.0]],
+                               atol=1e-15)
+    c, s = math.cos(0.3), math.sin(0.3)
+    np.testing.assert_allclose(reading[:, 3], [2 * c - s, -2 * s - c], rtol=1e-15)
+
+
+@pytest.mark.parametrize("eps", [0.01, 0.1, 0.5])
+def test_cross_axis_sensitivity_closed_forms_and_static_equilibrium(eps):
+    from mems_accel import dual_axis_analysis as an
+
+    pair = [10.0, 10.0 * (1 + eps), 10.0, 10.0 * (1 + eps)]  # a diagonal pair stiffer
+    single = [10.0 * (1 + eps), 10.0, 10.0, 10.0]  # one spring stiffer
+    S, cross = an.cross_axis_sensitivity(pair)
+    assert cross == pytest.approx(eps / (2 + eps), rel=1e-12)
+    assert S[0, 0] == pytest.approx(-(2 + eps) / (10.0 * ((2 + eps) ** 2 - eps**2)), rel=1e-12)
+    assert an.cross_axis_sensitivity(single)[1] == pytest.approx(eps / (4 + eps), rel=1e-12)
+    a = 1e-2  # m/s²: deflection ~5e-4 m, nonlinear corrections ~(q/ℓ0)² ~ 1e-6
+    q, _ = an.static_deflection([a, 0.0], pair)
+    assert abs(q[1] / q[0]) == pytest.approx(cross, rel=1e-5)
+    np.testing.assert_allclose(q, S @ [a, 0.0], rtol=1e-5)
+
+
+def test_free_release_departs_from_a_line_as_amplitude_squared():
+    from mems_accel import dual_axis_analysis as an
+
+    # Along an axis or a diagonal the path stays straight by symmetry (the measure is a square
+    # root of second moments: rounding of the release direction shows at √ε ~ 1e-8).
+    for direction in (0.0, math.pi / 4):
+        assert an.path_departure(0.1, direction, 4.0, 801) < 1e-6
+    assert an.path_departure(0.1, math.pi / 8, 4.0, 801) > 0.05
+    amplitudes = np.array([0.002, 0.004, 0.008])
+    departure = [an.path_departure(a, math.pi / 8, 4.0, 801) for a in amplitudes]
+    exponent, _ = an.power_law(amplitudes, departure)
+    # Forces odd in q: the first correction is cubic, relative size (a/ℓ0)².
+    assert exponent == pytest.approx(2.0, abs=0.02)
+
+
+def test_power_law_recovers_a_known_law():
+    from mems_accel import dual_axis_analysis as an
+
+    x = np.geomspace(1e-3, 1e-1, 7)
+    assert an.power_law(x, 3.0 * x**2.5) == pytest.approx((2.5, 3.0), rel=1e-12)
+
+
+def test_rotational_cubic_stiffness_matches_the_torque():
+    from mems_accel import device
+    from mems_accel import dual_axis_analysis as an
+
+    q3 = 1e-2
+    acc = da.numpy_rhs(0.0, [0.0, 0.0, q3, 0.0, 0.0, 0.0], da.parameters(**SEED))[5]
+    kappa = -acc * device.inertia(1.0, 0.3) / q3**3
+    assert kappa == pytest.approx(an.rotational_cubic_stiffness(), rel=10 * q3**2)
+
+
+def test_orbit_amplitude_closed_form():
+    from mems_accel import dual_axis_analysis as an
+
+    assert an.orbit_amplitude(5.0) == pytest.approx(25.0 / 5.0, rel=1e-15)  # ω_t² = 20
+    assert an.orbit_amplitude(2.0, c=1.0) == pytest.approx(4.0 / math.hypot(16.0, 4.0), rel=1e-15)
