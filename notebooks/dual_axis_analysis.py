@@ -61,10 +61,12 @@ numbers.update({
 # ## What a readout fixed to the packaging measures
 # $q_1, q_2$ are in the inertial axes.  A sensor fixed to the packaging reads the same
 # displacement in its own axes, $R^\mathsf{T}(\theta)\,q$: for the revolving-and-turning cases
-# the packaging's reading turns with $\theta$.  The inertial displacement changes too, but
-# only through nonlinearity: nothing holds the mass's orientation at linear order, so it lags
-# the turning packaging, the springs twist, and their stretch alters the stiffness.  An accelerometer measures the specific force in its own axes;
-# the acceleration in the inertial axes needs the orientation as well.
+# that reading turns with $\theta$.  An accelerometer measures the specific force in its own
+# axes; the acceleration in the inertial axes needs the orientation as well.  The inertial
+# displacement itself differs from the revolving case's only through nonlinear terms: no
+# linear stiffness holds the mass's orientation, so it turns relative to the packaging, and
+# turned alone ($F = 0$, the mass at rest) the packaging twists the springs but displaces the
+# mass not at all with equal springs, and with unequal ones only at second order in the twist.
 
 # %%
 rs = p["revolving_spinning"]

@@ -24,7 +24,7 @@ from mems_accel import device, dual_axis, linearity, single_axis
 
 
 def _linear_orbit(omega_t, lam, gamma, F):
-    """State on the linear steady orbit at t = 0: starting there leaves only nonlinear transients."""
+    """State on the linear steady orbit at t = 0: from there only nonlinear transients remain."""
     A = single_axis.amplitude(omega_t, lam, gamma, F=F)
     phi = single_axis.phase(omega_t, lam, gamma)
     q0 = (A * math.cos(phi), -A * math.sin(phi), 0.0)

@@ -76,6 +76,6 @@ def sweep_point(k, c, F):
 
 
 def sweep_grid(spec):
-    """The (k, c, F) points of the sweep section of the config: its default grid or its large one."""
+    """The (k, c, F) points of the sweep section of the config: its default or its large grid."""
     grid = spec["large"] if spec["size"] == "large" else spec["default"]
     return [(float(k), float(c), float(F)) for k in grid["k"] for c in grid["c"] for F in grid["F"]]
