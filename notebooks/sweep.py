@@ -103,10 +103,11 @@ write_json(outputs["tables"], {"grid": head + "\n" + body})
 
 # %%
 F_max = max(p["F"] for p in points)
-largest = [p for p in physical if p["F"] == max(q["F"] for q in physical)]
-widest = max(largest, key=lambda p: abs(p["relative_difference"]))
+widest = max(physical, key=lambda p: abs(p["relative_difference"]))  # the largest device effect
 zetas = {round(p["zeta"], 12) for p in points}
+diffs = [abs(p["relative_difference"]) for p in physical]  # device results only
 write_json(outputs["numbers"], {
+    "min_difference": f"{100 * min(diffs):.2f} %", "max_difference": f"{100 * max(diffs):.1f} %",
     "n_points": str(len(points)), "n_physical": str(len(physical)), "n_broken": str(len(broken)),
     "n_zeta": str(len(zetas)), "n_drives": str(len(drives)), "E": f"{spec['E']:g}",
     "F_min_over_h": f"{F_min / spec['h']:g}", "F_max_over_h": f"{F_max / spec['h']:g}",
@@ -117,6 +118,8 @@ write_json(outputs["numbers"], {
     "largest_physical_zeta": f"{widest['zeta']:.3f}",
     "broken_points": ", ".join(f"($\\zeta = {p['zeta']:.3f}$, $F/h = {p['F_over_h']:g}$)"
                                for p in broken) or "none",
+    "broken_differences": ", ".join(f"{100 * p['relative_difference']:+.1f} %" for p in broken
+                                    if p["relative_difference"] is not None) or "none",
     "max_rotation_broken": f"{max((p['max_rotation'] for p in broken), default=0.0):.2f}",
     "size": spec["size"],
 })
