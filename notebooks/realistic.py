@@ -79,7 +79,7 @@ linear_range = markdown_table(
      Column("fraction of $f_\\mathrm{res}$", "", decimals(3)),
      Column("side", "", text, align="center"),
      Column("noise density", ug_rthz, significant(3)),
-     Column("noise over the band", "mg r.m.s.", significant(3))],
+     Column("noise over the band", "mg rms", significant(3))],
     [(f"{z:.3g}" + (" (device)" if z == zeta_dev else ""), E, f / 1e3, f / p["f_res_hz"],
       f"${s}$", density(z) * ug, density(z) * np.sqrt(f) * mg) for z, E, f, s in rows])
 print(linear_range)

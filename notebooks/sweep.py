@@ -100,6 +100,12 @@ grid_table = markdown_table(
     [(p["k"], p["c"], p["zeta"], p["F_over_h"], p["gamma_max_dual"], p["gamma_max_single"],
       difference(p)) for p in sorted(points, key=lambda p: (p["k"], p["c"], p["F"]))])
 write_json(outputs["tables"], {"grid": grid_table})
+
+# %%
+F_max = max(p["F"] for p in points)
+widest = max(physical, key=lambda p: abs(p["relative_difference"]))  # the largest device effect
+zetas = {round(p["zeta"], 12) for p in points}
+diffs = [abs(p["relative_difference"]) for p in physical]  # device results only
 write_json(outputs["numbers"], {
     "min_difference": f"{100 * min(diffs):.2f} %", "max_difference": f"{100 * max(diffs):.1f} %",
     "n_points": str(len(points)), "n_physical": str(len(physical)), "n_broken": str(len(broken)),

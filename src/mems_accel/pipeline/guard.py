@@ -43,6 +43,7 @@ ACCENTS = set("˙¨ˆ˜¯´`'′″‴^~.·\u0307\u0308\u0302\u0303\u0304\u20d7�
 
 
 OVERHANG = set("-\xad–—,.;:’”'\")")
+PUNCTUATION = set(",.;:’”‘“'\"()")
 
 
 class GuardError(RuntimeError):
@@ -186,6 +187,8 @@ def overprinted(all_glyphs, cell=12.0):
         x0, y0, x1, y1 = g.core()
         for key in {(g.page, int(x // cell), int(y // cell)) for x in (x0, x1) for y in (y0, y1)}:
             for j in grid.get(key, ()):
+                if g.char in PUNCTUATION and all_glyphs[j].char in PUNCTUATION:
+                    continue  # a comma kerned under a closing quote is how type is set
                 if j != i and _intersect(g.core(), all_glyphs[j].core()):
                     h = all_glyphs[j]
                     found.append(Finding(f"PDF page {g.page}", "glyphs printed over each other",
