@@ -95,8 +95,7 @@ gam, w0, lam = derivation.gamma, derivation.omega0, derivation.lam
 H_sym = -1 / (w0**2 - gam**2 + 2 * sm.I * lam * gam)
 tau_sym = sm.simplify(sm.diff(sm.atan(2 * lam * gam / (w0**2 - gam**2)), gam))
 equations = {**derivation.zeta_opt_latex(),
-             "transfer_function": r"H(\gamma) = " + sm.latex(H_sym),
-             "group_delay": r"\tau(\gamma) = " + sm.latex(tau_sym)}
+             **presentation.frequency_response(H_sym, tau_sym, derivation.zeta_opt())}
 for eq in equations.values():
     print(eq)
 

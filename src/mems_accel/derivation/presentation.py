@@ -269,3 +269,19 @@ def nomenclature():
         (sm.Symbol(r"\omega_t"), "translational natural frequency, $\\sqrt{2k/m}$", "rad/s"),
     ]
     return [(f"${latex(symbol)}$", meaning, unit) for symbol, meaning, unit in rows]
+
+
+def frequency_response(H, tau, zeta_opt_expr):
+    """H(γ), τ(γ) and ζ_opt(E) in the report's grouping, each proved equal to `H`, `tau` and
+    `zeta_opt_expr` as derived (expressions in the symbols of derivation.linearity)."""
+    w, g, lam, E = lin.omega0, lin.gamma, lin.lam, lin.E
+    d_form = add(sq(add(sq(w), neg(sq(g)))), sq(mul(2, lam, g)))
+    H_form = neg(over(1, add(add(sq(w), neg(sq(g))), mul(2, sm.I, lam, g))))
+    tau_form = over(mul(2, lam, add(sq(w), sq(g))), d_form)
+    half = sm.S.Half
+    z_form = sm.sqrt(add(half, neg(over(sm.sqrt(mul(E, add(E, 2))), mul(2, add(1, E))))))
+    return {
+        "transfer_function": presented(sm.Function("H")(g), H_form, H),
+        "group_delay": presented(sm.Function(r"\tau")(g), tau_form, tau),
+        "zeta_opt": presented(sm.Symbol(r"\zeta_\mathrm{opt}"), z_form, zeta_opt_expr),
+    }
