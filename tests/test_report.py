@@ -127,3 +127,8 @@ def test_citations_and_the_html_page(tmp_path):
     assert "href=\"#ref-landau1976\" role=\"doc-biblioref\">1, § 25</a>]" in page
     assert "Landau" in page and "Butterworth-Heinemann" in page and "1976" in page
     assert pdf.read_bytes().startswith(b"%PDF")
+
+
+def test_alt_text_keeps_double_dots_that_plain_text_cannot_print():
+    alt = report.alt_texts([r"![Reading against $\ddot{f}_2$ and $\ddot f$.](figures/x.png){#fig-x}"])
+    assert alt["fig-x"] == "Reading against f\u0308₂ and f\u0308."

@@ -43,6 +43,7 @@ ACCENTS = set("˙¨ˆ˜¯´`'′″‴^~.·\u0307\u0308\u0302\u0303\u0304\u20d7�
 
 
 OVERHANG = set("-\xad–—,.;:’”'\")")
+RISING = ACCENTS | {"√"}
 PUNCTUATION = set(",.;:’”‘“'\"()")
 
 
@@ -166,11 +167,12 @@ def outside_block(all_glyphs, sizes, margins_cm=PAGE_MARGINS_CM):
         if not g.char.strip():
             continue  # Typst keeps the space at the end of a justified line
         width, height = sizes[g.page - 1]
-        # Typst hangs punctuation a little into the margin, by design.
-        slack = 0.5 * (g.y1 - g.y0) if g.char in OVERHANG else 0.0
+        # Typst hangs punctuation a little into the margin, and radicals and accents rise
+        # above their line, by design.
+        slack = 0.5 * (g.y1 - g.y0) if g.char in OVERHANG | RISING else 0.0
         x0, y0, x1, y1 = g.core()
-        inside = (mx - slack <= x0 and x1 <= width - mx + slack and my <= y0
-                  and y1 <= height - my)
+        inside = (mx - slack <= x0 and x1 <= width - mx + slack and my - slack <= y0
+                  and y1 <= height - my + slack)
         folio = g.char.isdigit() and g.y1 < my  # the page number, set in the footer
         if not (inside or folio):
             line = page_text([h for h in all_glyphs if h.page == g.page and abs(h.y0 - g.y0) < 2])

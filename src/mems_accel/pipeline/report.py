@@ -48,6 +48,7 @@ FIGURE = re.compile(r"^!\[(?P<caption>.*)\]\((?P<path>[^)]+)\)"
 EQUATION_LINE = re.compile(r"^\{\{eq:([A-Za-z0-9_]+)\.([A-Za-z0-9_]+)\}\}\s*$")
 TABLE_CAPTION = re.compile(r"^: (?P<caption>.*?)\s*\{#(?P<id>tbl-[A-Za-z0-9_-]+)\}\s*$")
 HEADING = re.compile(r"^(?P<level>#{1,6})\s+(?P<text>.*?)\s*(?:\{(?P<attrs>[^}]*)\})?\s*$")
+DDOT = re.compile(r"\\ddot\s*\{?([A-Za-z])\}?")  # \ddot{f} or \ddot f
 SQRT = re.compile(r"\\sqrt\s*(\{[^{}]*\}|[0-9A-Za-z])")
 LEFTOVER = re.compile(r"\{\{[^}]*\}\}")
 # A word as subscript (max, opt, res, cm): set upright, as a label rather than a product.
@@ -208,9 +209,10 @@ def alt_texts(lines):
     captions = {m["id"]: m["caption"] for m in map(FIGURE.match, lines) if m}
     if not captions:
         return {}
-    # Pandoc's plain text has no square root: write it as the sign, which it keeps.
-    text = "\n\n".join(SQRT.sub(r"√{\1}", WORD_SUBSCRIPT.sub(r"_{\\mathrm{\1}}", c))
-                       for c in captions.values())
+    # Pandoc's plain text has no square root nor double dot: write them as the sign and the
+    # combining diaeresis, which it keeps.
+    upright = (WORD_SUBSCRIPT.sub(r"_{\\mathrm{\1}}", c) for c in captions.values())
+    text = "\n\n".join(DDOT.sub("\\1\u0308", SQRT.sub(r"√{\1}", c)) for c in upright)
     plain = pandoc(["-f", "markdown", "-t", "plain", "--wrap=none"], text)
     texts = [" ".join(t.split()) for t in plain.strip().split("\n\n")]
     if len(texts) != len(captions):
