@@ -112,7 +112,7 @@ table = ("| $\\zeta$ | $Q$ | peak gain [dB] | +3 dB at $\\gamma/\\omega_0$ | $\\
 print(table)
 write_json(outputs["equations"], equations)
 nomenclature = markdown_table(
-    [Column("symbol", "", text), Column("meaning", "", text, align="left"),
+    [Column("symbol", "", text, align="center"), Column("meaning", "", text, align="left"),
      Column("unit", "", text, align="left")], presentation.nomenclature())
 write_json(outputs["tables"], {"damping_ratios": table, "nomenclature": nomenclature})
 write_json(outputs["numbers"], {
