@@ -6,6 +6,7 @@ import pytest
 import sympy as sm
 
 from mems_accel import linearity as lin
+from mems_accel import linearity_analysis
 from mems_accel.derivation import linearity as der
 
 E_VALUES = [0.001, 0.01, 0.05, 0.1, 0.3, 0.7]
@@ -57,9 +58,9 @@ def test_narrow_excursion_just_below_zeta_opt(E, delta):
     g, side = lin.gamma_max_exact(1.0, zeta, E, return_side=True)
     assert g == pytest.approx(expected, rel=1e-10)
     assert side == 1
-    assert lin.gamma_max_scan(1.0, zeta, E) == pytest.approx((g, 1), rel=1e-9)
+    assert linearity_analysis.gamma_max_scan(1.0, zeta, E) == pytest.approx((g, 1), rel=1e-9)
     if delta <= 1e-7:  # too narrow for a plain 400-point scan, which finds the −E crossing
-        coarse, coarse_side = lin.gamma_max_scan(1.0, zeta, E, n=400, refine_peak=False)
+        coarse, coarse_side = linearity_analysis.gamma_max_scan(1.0, zeta, E, n=400, refine_peak=False)
         assert coarse_side == -1 and coarse > 1.4 * g
 
 
@@ -86,7 +87,7 @@ def test_band_edge_and_scan(zeta):
         g, side = lin.gamma_max_exact(omega0, zeta * omega0, E, return_side=True)
         r = lin.response_ratio(g, omega0, zeta * omega0)
         assert r - 1 == pytest.approx(side * E, rel=1e-11)
-        assert lin.gamma_max_scan(omega0, zeta * omega0, E) == pytest.approx((g, side), rel=1e-10)
+        assert linearity_analysis.gamma_max_scan(omega0, zeta * omega0, E) == pytest.approx((g, side), rel=1e-10)
         # Every γ below γ_max is inside the band (checked on a grid).
         inside = lin.response_ratio(np.linspace(0, g, 500)[1:-1], omega0, zeta * omega0) - 1
         assert np.all(np.abs(inside) <= E)
@@ -124,7 +125,7 @@ def test_series_not_applicable():
 
 
 def test_comparison_table():
-    rows = lin.comparison_table(SEED_OMEGA0, SEED_LAM, [0.01, 0.1])
+    rows = linearity_analysis.comparison_table(SEED_OMEGA0, SEED_LAM, [0.01, 0.1])
     assert len(rows) == 18
     for row in rows:
         assert row["series_applicable"] == (not np.isnan(row["gamma_max_series"]))
@@ -133,7 +134,7 @@ def test_comparison_table():
         exact = row["gamma_max_exact"]
         assert row["rel_err_small_damping"] == pytest.approx(
             row["gamma_max_small_damping"] / exact - 1)
-    m = lin.gamma_max_map(np.linspace(0, 2, 7), [0.01, 0.1])
+    m = linearity_analysis.gamma_max_map(np.linspace(0, 2, 7), [0.01, 0.1])
     assert m["gamma_max_over_omega0"].shape == m["side"].shape == (2, 7)
     assert m["zeta_opt"].shape == (2,)
 
@@ -177,7 +178,7 @@ def test_log_slope_against_finite_difference(zeta):
 
 
 def test_damping_findings_contradict_seed():
-    f = lin.damping_findings(0.05)
+    f = linearity_analysis.damping_findings(0.05)
     assert f["increases_below_zeta_opt"] and f["decreases_above_zeta_opt"]
     assert not f["more_damping_lowers_gamma_max"]
     assert not f["gamma_max_proportional_to_inverse_lambda"]
@@ -202,7 +203,7 @@ def test_damping_findings_contradict_seed():
 )
 def test_validation(kwargs, message):
     args = {"omega0": 1.0, "lam": 0.1, "E": 0.05} | kwargs
-    for f in (lin.gamma_max_exact, lin.gamma_max_series, lin.gamma_max_scan):
+    for f in (lin.gamma_max_exact, lin.gamma_max_series, linearity_analysis.gamma_max_scan):
         with pytest.raises(ValueError, match=message):
             f(**args)
 
@@ -213,14 +214,14 @@ def test_validation_of_zeta():
 
 
 def test_verify_passes_and_fails(monkeypatch):
-    assert lin.verify([1.0, 10.0], SEED_LAM, [0.01, 0.1]) == []
+    assert linearity_analysis.verify([1.0, 10.0], SEED_LAM, [0.01, 0.1]) == []
     def wrong_scan(omega0, lam, E):
         return 1.01 * lin.gamma_max_exact(omega0, lam, E), 1
 
-    monkeypatch.setattr(lin, "gamma_max_scan", wrong_scan)
+    monkeypatch.setattr(linearity_analysis, "gamma_max_scan", wrong_scan)
     with pytest.raises(AssertionError, match="quadratic root .* vs scan"):
-        lin.verify([1.0], [0.5], [0.05])
-    assert len(lin.verify([1.0], [0.5, 2.5], [0.05], raise_on_failure=False)) >= 2
+        linearity_analysis.verify([1.0], [0.5], [0.05])
+    assert len(linearity_analysis.verify([1.0], [0.5, 2.5], [0.05], raise_on_failure=False)) >= 2
 
 
 # --- symbolic derivation ------------------------------------------------------------------
@@ -296,3 +297,10 @@ def test_symbolic_peak_ratio_matches_numerical_peak():
         gamma = np.linspace(0.0, 2.0, 200001)
         assert r_max(zeta) == pytest.approx(np.max(lin.response_ratio(gamma, 1.0, zeta)),
                                             rel=1e-8)
+
+
+def test_analyses_are_reached_from_the_model_module():
+    assert lin.verify is linearity_analysis.verify
+    assert lin.gamma_max_scan is linearity_analysis.gamma_max_scan
+    with pytest.raises(AttributeError, match="no_such_function"):
+        lin.no_such_function  # noqa: B018

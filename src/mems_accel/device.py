@@ -12,7 +12,7 @@ import math
 
 import numpy as np
 
-from mems_accel._validate import positive as _positive
+from mems_accel import _validate
 
 # The source report's dual-axis device (§2.3, §3.2).
 K = 10.0  # spring constant of each of the four springs [N/m]
@@ -44,22 +44,9 @@ def translational_frequency(k, m):
     return math.sqrt(2 * k / m)
 
 
-def _nonnegative(name, value):
-    """`value` as a float array, checked finite and ≥ 0 (k may be one value or four)."""
-    value = np.asarray(value, dtype=float)
-    if not np.all(np.isfinite(value)) or np.any(value < 0):
-        raise ValueError(f"`{name}` must be non-negative, got {value.tolist()}")
-    return value
-
-
 def springs(k):
     """Spring constants as a tuple of four floats (a scalar means four equal springs)."""
-    k = _nonnegative("k", k)
-    if k.ndim == 0:
-        return (float(k),) * 4
-    if k.shape != (4,):
-        raise ValueError(f"`k` must be a scalar or 4 values, got shape {k.shape}")
-    return tuple(k.tolist())
+    return _validate.springs("k", k, n=len(PSI))
 
 
 def parameters(k=K, m=M, h=H, d=D, c=0.0):
@@ -68,20 +55,12 @@ def parameters(k=K, m=M, h=H, d=D, c=0.0):
     Units: N/m (×4), kg, m, m, N s/m.  Raises ValueError naming the offending argument.
     """
     k = springs(k)
-    m, h, d = _positive("m", m), _positive("h", h), _positive("d", d)
+    m, h, d = (_validate.positive(name, v) for name, v in (("m", m), ("h", h), ("d", d)))
     if rest_length(h, d) <= 0:
         # The proof mass must fit in the packaging with springs of positive length.
         raise ValueError(f"`d` must be less than h/√2 = {corner_radius(h):.6g}, got {d:g}")
-    c = float(_nonnegative("c", c))
+    c = _validate.nonnegative("c", c)
     return np.array([*k, m, h, d, c])
-
-
-def vector3(name, value):
-    """`value` as a float array of shape (3,)."""
-    value = np.asarray(value, dtype=float)
-    if value.shape != (3,) or not np.all(np.isfinite(value)):
-        raise ValueError(f"`{name}` must be 3 finite values, got shape {value.shape}")
-    return value
 
 
 def geometry(q, r, h, d):
@@ -115,8 +94,8 @@ def vertices_at(q, packaging=(0.0, 0.0, 0.0), h=H, d=D):
         α_j and β_j of the source report's eqs (16)–(19) [m]; spring j joins alpha[:, j] to
         beta[:, j].
     """
-    q = vector3("q", q)
-    f, g, theta = vector3("packaging", packaging)
+    q = _validate.vector("q", q)
+    f, g, theta = _validate.vector("packaging", packaging)
     r = np.zeros(9)
     r[2] = theta
     rho_a, rho_b, _ = geometry(q, r, h, d)

@@ -26,8 +26,7 @@ import numpy as np
 from scipy.integrate import solve_ivp
 
 from mems_accel import device
-from mems_accel._validate import positive as _positive
-from mems_accel._validate import times
+from mems_accel import _validate
 from mems_accel.device import parameters, vertices_at  # re-exported: this module's API
 
 _GENERATED = []  # the generated functions handed over by use_generated(), if any
@@ -60,18 +59,6 @@ PSI = device.PSI  # vertex angles ψ_j in the body frames [rad]
 
 
 # ---------------------------------------------------------------------------------------------
-# Validation
-# ---------------------------------------------------------------------------------------------
-
-
-def _nonnegative_float(name, value):
-    value = float(value)
-    if not (math.isfinite(value) and value >= 0):
-        raise ValueError(f"`{name}` must be finite and non-negative, got {value}")
-    return value
-
-
-# ---------------------------------------------------------------------------------------------
 # Prescribed packaging motion
 # ---------------------------------------------------------------------------------------------
 
@@ -93,12 +80,9 @@ def kinematics(motion, gamma=1.0, F=REVOLUTION):
         ``r(t)`` → tuple of 9 floats ``(f, g, θ, ḟ, ġ, θ̇, f̈, g̈, θ̈)``, scalar `t` only (``math``
         is ~10× faster than NumPy on scalars, and the integrator calls this at every stage).
     """
-    if motion not in MOTIONS:
-        raise ValueError(f"`motion` must be one of {', '.join(MOTIONS)}; got {motion!r}")
-    gamma = float(gamma)
-    if not math.isfinite(gamma):
-        raise ValueError(f"`gamma` must be finite, got {gamma}")
-    F = G = float(_nonnegative_float("F", F))
+    _validate.one_of("motion", motion, MOTIONS)
+    gamma = _validate.finite("gamma", gamma)
+    F = G = _validate.nonnegative("F", F)
     if motion == "stationary":
         return lambda t: (0.0,) * 9
     spin = SPIN_RATE if motion == "revolving_spinning" else 0.0
@@ -311,9 +295,9 @@ def simulate(motion, t, q0=(0, 0, 0), qdot0=(0, 0, 0), gamma=1.0, k=device.K, m=
         If the integrator fails; no truncated trajectory is ever returned.
     """
     p = parameters(k, m, h, d, c)
-    t = times("t", t)
-    x0 = np.concatenate([device.vector3("q0", q0), device.vector3("qdot0", qdot0)])
-    rtol, atol = _positive("rtol", rtol), _positive("atol", atol)
+    t = _validate.times("t", t)
+    x0 = np.concatenate([_validate.vector("q0", q0), _validate.vector("qdot0", qdot0)])
+    rtol, atol = _validate.positive("rtol", rtol), _validate.positive("atol", atol)
     rhs = make_rhs(motion, gamma, F=F)  # validates motion, gamma and F
     case = f"motion {motion!r} (gamma={gamma:g}, F={F:g})"
     try:

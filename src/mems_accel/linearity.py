@@ -10,8 +10,9 @@ variables ζ = λ/ω0, y = (γ/ω0)²,
 
     D/ω0⁴ = y² + β y + 1,   β = 4ζ² − 2,
 
-so r = 1 ± E is the quadratic y² + β y + 1 − (1 ± E)⁻² = 0, solved in closed form here; the
-seed's series (eq 45–46) and an independent bracketing root-finder are provided for comparison.
+so r = 1 ± E is the quadratic y² + β y + 1 − (1 ± E)⁻² = 0, solved in closed form here, beside
+the source report's series (eqs. 45–46).  An independent bracketing root-finder, the workflow's
+verification and the report's tables are in :mod:`mems_accel.linearity_analysis`.
 
 Two facts organise everything below:
 
@@ -26,11 +27,11 @@ A peak that touches 1 + E (tangent) does not end the linear interval: |r − 1| 
 there.  Peaks within ``PEAK_RTOL`` of 1 + E count as touching, so rounding cannot flip the result.
 """
 
-from itertools import product
 from typing import NamedTuple
 
 import numpy as np
-from scipy import optimize
+
+from mems_accel import _validate
 
 # A resonance peak must exceed 1 + E by more than this relative amount to end the linear
 # interval.  It sits well above rounding of D (~1e-16) and far below any physical tolerance.
@@ -40,17 +41,6 @@ SIDE_LABELS = {1: "+E", -1: "-E"}  # +E: response overshoots 1 + E; −E: falls 
 
 
 # --- validation ---------------------------------------------------------------------------
-
-
-def _first_bad(value, ok):
-    """The first entry of `value` where `ok` is False, as a Python scalar."""
-    return np.asarray(value)[~np.asarray(ok)].flat[0].item()
-
-
-def _check(name, value, ok, requirement):
-    """Raise ValueError naming `name` unless `ok` holds everywhere."""
-    if not np.all(ok):
-        raise ValueError(f"`{name}` {requirement}, got {_first_bad(value, ok)}")
 
 
 def validate(omega0=1.0, lam=0.0, E=0.5):
@@ -66,12 +56,10 @@ def validate(omega0=1.0, lam=0.0, E=0.5):
     tuple of ndarray
         The three arguments as float arrays, not yet broadcast.
     """
-    omega0, lam, E = (np.asarray(v, dtype=float) for v in (omega0, lam, E))
-    _check("omega0", omega0, np.isfinite(omega0) & (omega0 > 0), "must be positive and finite")
-    _check("lam", lam, np.isfinite(lam) & (lam >= 0), "must be non-negative and finite")
+    omega0 = _validate.positive_array("omega0", omega0)
+    lam = _validate.nonnegative_array("lam", lam)
     # E = 0 leaves no linear range; E ≥ 1 makes the 1 − E side unreachable (r > 0 always).
-    _check("E", E, (E > 0) & (E < 1), "must lie in (0, 1)")
-    return omega0, lam, E
+    return omega0, lam, _validate.open_unit_interval("E", E)
 
 
 def _scalar_or_array(x):
@@ -190,61 +178,6 @@ def binding_side(omega0, lam, E):
     return gamma_max_exact(omega0, lam, E, return_side=True)[1]
 
 
-# --- independent check: bracketing root-finder --------------------------------------------
-
-
-def _scan_grid(omega0, zeta, E, n, refine_peak):
-    """Log-spaced γ grid that surely starts inside and ends outside the linear band.
-
-    At γ/ω0 ≥ √(2 + 1/(1−E)) one has D ≥ (γ² − ω0²)² ≥ ω0⁴/(1−E)², hence r ≤ 1 − E.
-    """
-    g_lo = 1e-6 * min(1.0, 1 / zeta) if zeta > 0 else 1e-6
-    grid = np.geomspace(g_lo, 1.01 * np.sqrt(2 + 1 / (1 - E)), n)
-    if refine_peak and 2 * zeta**2 < 1:
-        # r peaks at y = 1 − 2ζ² (the minimum of D; not eq 37's amplitude peak).  The peak
-        # itself is on the grid, so any excursion above 1 + E, however narrow, is sampled.
-        g_peak = np.sqrt(1 - 2 * zeta**2)
-        grid = np.union1d(grid, g_peak * (1 + np.linspace(-1e-3, 1e-3, 201)))
-    return omega0 * grid
-
-
-def gamma_max_scan(omega0, lam, E, *, n=4000, refine_peak=True, xtol=1e-14):
-    """γ_max by a dense scan of |r − 1| − E and `scipy.optimize.brentq`, for cross-checks.
-
-    Independent of the quadratics: it evaluates seed eq 27 directly and brackets the first
-    sample where |r − 1| > E.
-
-    Parameters
-    ----------
-    omega0, lam, E : float
-        Scalars, as for :func:`gamma_max_exact`.
-    n : int, optional
-        Number of log-spaced samples of γ/ω0 in (1e-6, ≈1.8].
-    refine_peak : bool, optional
-        Add the peak of r and 201 samples within ±0.1 % of it (disable to see what is missed).
-    xtol : float, optional
-        Absolute tolerance passed to `brentq` (scaled by ω0).
-
-    Returns
-    -------
-    gamma_max : float
-    side : int
-        +1 if r − 1 > 0 at the crossing, else −1.
-    """
-    omega0, lam, E = (float(v) for v in validate(omega0, lam, E))
-
-    def excess(g):
-        return abs(response_ratio(g, omega0, lam) - 1) - E
-
-    grid = _scan_grid(omega0, lam / omega0, E, n, refine_peak)
-    f = np.abs(response_ratio(grid, omega0, lam) - 1) - E
-    if f[0] > 0:
-        raise RuntimeError("scan starts outside the linear band; lower the grid's start")
-    k = np.argmax(f > 0)  # first sample outside; one exists since r(grid[-1]) ≤ 1 − E
-    root = optimize.brentq(excess, grid[k - 1], grid[k], xtol=xtol * omega0, rtol=1e-15)
-    return root, int(np.sign(response_ratio(root, omega0, lam) - 1))
-
-
 # --- approximations -----------------------------------------------------------------------
 
 
@@ -349,198 +282,22 @@ def log_slope_damping(zeta, E):
     float or ndarray
         Broadcast shape; infinite at ζ_opt from below, where γ_max jumps.
     """
-    zeta = np.asarray(zeta, dtype=float)
-    _check("zeta", zeta, np.isfinite(zeta) & (zeta >= 0), "must be non-negative and finite")
+    zeta = _validate.nonnegative_array("zeta", zeta)
     zeta, E = np.broadcast_arrays(zeta, validate(E=E)[2])
     g, _ = _g_max(zeta, E)
     with np.errstate(divide="ignore"):
         return _scalar_or_array(-4 * zeta**2 / (2 * g**2 + 4 * zeta**2 - 2))
 
 
-def damping_findings(E, zeta=None):
-    """The seed's damping claims tested against the exact γ_max, as data.
+# --- the cross-checks and report tables, kept in mems_accel.linearity_analysis ------------
 
-    Parameters
-    ----------
-    E : float
-        Tolerance in (0, 1).
-    zeta : array_like, shape(n,), optional
-        Damping ratios to sample; default 400 log-spaced in [1e-3, 1e3].
-
-    Returns
-    -------
-    dict
-        ``zeta_opt``; the range of d ln γ_max/d ln λ below and above ζ_opt
-        (``slope_below``, ``slope_above``, each ``(min, max)``); ``increases_below_zeta_opt``
-        and ``decreases_above_zeta_opt`` (bools); ``slope_at_largest_zeta`` (→ −1);
-        ``more_damping_lowers_gamma_max`` and ``gamma_max_proportional_to_inverse_lambda``,
-        each True only if it holds at every sampled ζ; and ``omega0_slope_below``, the range of
-        d ln γ_max/d ln ω0 = 1 − slope at fixed λ (the seed's §5 "raising ω0 raises γ_max").
-    """
-    zeta = np.geomspace(1e-3, 1e3, 400) if zeta is None else np.asarray(zeta, dtype=float)
-    opt = optimal_damping_ratio(E)
-    s = log_slope_damping(zeta, E)
-    below, above = s[zeta < opt.zeta], s[zeta >= opt.zeta]
-    return {
-        "E": float(E),
-        "zeta_opt": opt.zeta,
-        "gamma_max_over_omega0_at_zeta_opt": opt.gamma_max_over_omega0,
-        "slope_below": (float(below.min()), float(below.max())),
-        "slope_above": (float(above.min()), float(above.max())),
-        "increases_below_zeta_opt": bool(np.all(below > 0)),
-        "decreases_above_zeta_opt": bool(np.all(above < 0)),
-        "slope_at_largest_zeta": float(s[-1]),
-        "more_damping_lowers_gamma_max": bool(np.all(s < 0)),
-        "gamma_max_proportional_to_inverse_lambda": bool(np.allclose(s, -1, atol=1e-2)),
-        "omega0_slope_below": (float(1 - below.max()), float(1 - below.min())),
-    }
+_ANALYSIS = ("gamma_max_scan", "verify", "comparison_table", "gamma_max_map", "damping_findings")
 
 
-# --- tables and maps for the report -------------------------------------------------------
+def __getattr__(name):
+    """Reach the analyses from here too (``linearity.verify``) without importing them eagerly."""
+    if name in _ANALYSIS:
+        from mems_accel import linearity_analysis  # it builds on this module
 
-
-def _relative_error(approx, exact):
-    """(approx − exact)/exact; nan propagates where the approximation does not apply."""
-    return (approx - exact) / exact
-
-
-def comparison_table(omega0, lam, E):
-    """Exact γ_max against the seed's two approximations, one row per (ω0, λ, E).
-
-    Parameters
-    ----------
-    omega0, lam, E : sequence of float
-        Values combined as a Cartesian product, in that nesting order.
-
-    Returns
-    -------
-    list of dict
-        Keys ``omega0``, ``lam``, ``E``, ``zeta``, ``gamma_max_exact``, ``gamma_max_series``,
-        ``gamma_max_small_damping``, ``rel_err_series``, ``rel_err_small_damping``, ``side``
-        ("+E" or "-E") and ``series_applicable``; series entries are nan where ω0² ≤ 2λ².
-    """
-    rows = []
-    for w, l, e in product(omega0, lam, E):
-        exact, side = gamma_max_exact(w, l, e, return_side=True)
-        series, small = gamma_max_series(w, l, e), gamma_max_small_damping(w, e)
-        rows.append({
-            "omega0": float(w), "lam": float(l), "E": float(e), "zeta": l / w,
-            "gamma_max_exact": exact,
-            "gamma_max_series": series,
-            "gamma_max_small_damping": small,
-            "rel_err_series": _relative_error(series, exact),
-            "rel_err_small_damping": _relative_error(small, exact),
-            "side": SIDE_LABELS[side],
-            "series_applicable": bool(w**2 > 2 * l**2),
-        })  # fmt: skip
-    return rows
-
-
-def gamma_max_map(zeta, E):
-    """γ_max/ω0 and the binding side over a (E, ζ) grid.
-
-    Parameters
-    ----------
-    zeta : array_like, shape(n,)
-        Damping ratios λ/ω0 (≥ 0).
-    E : array_like, shape(m,)
-        Tolerances in (0, 1).
-
-    Returns
-    -------
-    dict
-        ``zeta`` shape(n,), ``E`` shape(m,), ``gamma_max_over_omega0`` shape(m, n), ``side``
-        shape(m, n) (+1/−1), ``series_over_omega0`` shape(m, n) (nan for 2ζ² ≥ 1) and
-        ``zeta_opt`` shape(m,) from the closed form.
-    """
-    zeta, E = np.asarray(zeta, dtype=float), np.asarray(E, dtype=float)
-    g, side = gamma_max_exact(1.0, zeta[None, :], E[:, None], return_side=True)
-    return {
-        "zeta": zeta,
-        "E": E,
-        "gamma_max_over_omega0": g,
-        "side": side,
-        "series_over_omega0": gamma_max_series(1.0, zeta[None, :], E[:, None]),
-        "zeta_opt": optimal_damping_ratio_closed_form(E),
-    }
-
-
-# --- verification used by the workflow ----------------------------------------------------
-
-
-def _series_order_coefficient(zeta):
-    """Limit of (series − exact)/exact / E as E → 0: a2/(2 a1²), a1 = 1 − 2ζ², a2 = 6ζ⁴ − 6ζ² + 1.
-
-    From a1 y + a2 y² = E ⇒ y = E/a1 − a2 E²/a1³ + …, while the series keeps y = E/a1.
-    """
-    a1, a2 = 1 - 2 * zeta**2, 6 * zeta**4 - 6 * zeta**2 + 1
-    return a2 / (2 * a1**2)
-
-
-def _verify_case(w, l, e, rtol):
-    """Failures (strings) for one (ω0, λ, E): exact vs scan, and |r(γ_max) − 1| = E."""
-    out = []
-    exact, side = gamma_max_exact(w, l, e, return_side=True)
-    scan, scan_side = gamma_max_scan(w, l, e)
-    tag = f"omega0={w:g}, lam={l:g}, E={e:g}"
-    if not abs(exact - scan) <= rtol * exact:
-        out.append(f"{tag}: quadratic root {exact!r} vs scan {scan!r} (rtol {rtol:g})")
-    if side != scan_side:
-        out.append(f"{tag}: binding side {side:+d} vs scan {scan_side:+d}")
-    residual = abs(response_ratio(exact, w, l) - 1) - e
-    if not abs(residual) <= rtol * max(e, 1.0):
-        out.append(f"{tag}: |r(gamma_max) - 1| - E = {residual:.3g} (rtol {rtol:g})")
-    return out
-
-
-def _verify_series_limit(zeta, tol=0.02):
-    """Failures if the series' relative error does not fall like c E, c = a2/(2 a1²), as E → 0.
-
-    E is taken well below r_max − 1, so that the overshoot side binds, as the limit assumes.
-    """
-    E_values = min(1e-3, (peak_ratio(zeta) - 1) / 10) * np.logspace(0, -3, 4)
-    err = np.abs(_relative_error(gamma_max_series(1.0, zeta, E_values),
-                                 gamma_max_exact(1.0, zeta, E_values)))  # fmt: skip
-    c = abs(_series_order_coefficient(zeta))
-    out = []
-    if not np.all(np.diff(err) < 0):
-        out.append(f"zeta={zeta:g}: series error does not decrease as E -> 0: {err}")
-    ratio = err[-1] / E_values[-1]
-    if not abs(ratio - c) <= tol * c + 1e-3:
-        out.append(f"zeta={zeta:g}: series error/E -> {ratio:.4g}, expected {c:.4g}")
-    return out
-
-
-def verify(omega0, lam, E, *, rtol=1e-9, raise_on_failure=True):
-    """Cross-check the exact γ_max; raise AssertionError (or return the failures) if it fails.
-
-    Checks, for every (ω0, λ, E) in the Cartesian product: the quadratic root against
-    :func:`gamma_max_scan` (relative `rtol`), the binding sides against each other, and
-    |r(γ_max) − 1| = E (to `rtol`); for every ζ = λ/ω0 with 2ζ² < 1 (and ζ = 0), that the series
-    bound's relative error vanishes like a2/(2a1²) E as E → 0; and that every symbolic check of
-    :mod:`mems_accel.derivation.linearity` holds.
-
-    Parameters
-    ----------
-    omega0, lam, E : sequence of float
-    rtol : float, optional
-    raise_on_failure : bool, optional
-        If False, return the failures instead of raising.
-
-    Returns
-    -------
-    list of str
-        Failure messages; empty when all checks pass.
-    """
-    from mems_accel.derivation import linearity as derivation
-
-    failures = []
-    for w, l, e in product(omega0, lam, E):
-        failures += _verify_case(w, l, e, rtol)
-    zetas = {0.0} | {l / w for w, l in product(omega0, lam) if 2 * (l / w) ** 2 < 1}
-    for z in sorted(zetas):
-        failures += _verify_series_limit(z)
-    failures += [f"symbolic check failed: {k}" for k, ok in derivation.checks().items() if not ok]
-    if failures and raise_on_failure:
-        raise AssertionError("linearity verification failed:\n  " + "\n  ".join(failures))
-    return failures
+        return getattr(linearity_analysis, name)
+    raise AttributeError(f"module {__name__!r} has no attribute {name!r}")

@@ -9,7 +9,7 @@ import numpy as np
 from scipy.integrate import solve_ivp
 from scipy.optimize import brentq, minimize_scalar
 
-from mems_accel._validate import nonnegative, positive, times
+from mems_accel._validate import nonnegative, nonnegative_array, positive, times
 
 HALF_POWER_DB = float(10 * np.log10(2.0))  # "3 dB": a power ratio of 2, |H/H(0)| = √2
 RTOL = 1e-11  # default relative tolerance of solve_ivp [1]
@@ -211,9 +211,7 @@ def gain_crossing(zeta, gain_db=HALF_POWER_DB):
         γ/ω₀, shaped like `zeta`; at ζ = 0 and +3 dB it is √(1 − 1/√2) ≈ 0.541.
     """
     gain_db = positive("gain_db", gain_db)
-    zeta = np.asarray(zeta, dtype=float)
-    if np.any(~np.isfinite(zeta) | (zeta < 0)):
-        raise ValueError(f"`zeta` must be non-negative and finite, got {zeta!r}")
+    zeta = nonnegative_array("zeta", zeta)
     b, c = 1 - 2 * zeta**2, 1 - 10 ** (-gain_db / 10)  # y² − 2by + c = 0
     disc = b**2 - c
     with np.errstate(invalid="ignore", divide="ignore"):
