@@ -10,7 +10,7 @@ import sympy as sm
 from mems_accel import dual_axis as da
 from mems_accel.derivation import dual_axis as derivation
 
-SEED = dict(k=10.0, m=1.0, h=1.0, d=0.3)  # seed §2.3.1 [N/m, kg, m, m]
+SOURCE_DEVICE = dict(k=10.0, m=1.0, h=1.0, d=0.3)  # source report §2.3.1 [N/m, kg, m, m]
 T8 = np.linspace(0.0, 8.0, 801)  # figure 9 span [s]
 T20 = np.linspace(0.0, 20.0, 2001)  # figures 10–12 span [s]
 
@@ -36,8 +36,8 @@ def test_natural_frequencies_unequal_springs():
     np.testing.assert_allclose(omega, [0.0, 2.0, math.sqrt(6.0)], rtol=1e-12, atol=1e-12)
 
 
-def test_seed_frequency_is_sqrt20_rad_per_s_not_sqrt10_hz():
-    omega = da.natural_frequencies(**SEED)
+def test_source_frequency_is_sqrt20_rad_per_s_not_sqrt10_hz():
+    omega = da.natural_frequencies(**SOURCE_DEVICE)
     assert omega[1] == pytest.approx(math.sqrt(20.0), rel=1e-12)
     assert omega[1] != pytest.approx(2 * math.pi * math.sqrt(10.0), rel=1e-3)
 
@@ -85,7 +85,7 @@ def test_kinematics_match_sympy_derivatives():
 
 
 def test_rest_is_an_equilibrium():
-    p = da.parameters(**SEED)
+    p = da.parameters(**SOURCE_DEVICE)
     np.testing.assert_allclose(da.make_rhs("stationary")(0.0, np.zeros(6), p), 0.0, atol=1e-15)
 
 
@@ -94,7 +94,7 @@ def test_rest_is_an_equilibrium():
 
 @pytest.fixture(scope="module")
 def stationary_run():
-    return da.simulate("stationary", T8, q0=(0.1, -0.05, 0.2), **SEED)
+    return da.simulate("stationary", T8, q0=(0.1, -0.05, 0.2), **SOURCE_DEVICE)
 
 
 def test_result_shapes_and_readonly(stationary_run):
@@ -130,32 +130,32 @@ def test_energy_refuses_moving_packaging():
 
 
 def test_damped_energy_decays_monotonically():
-    run = da.simulate("stationary", T8, q0=(0.1, -0.05, 0.2), c=0.5, **SEED)
+    run = da.simulate("stationary", T8, q0=(0.1, -0.05, 0.2), c=0.5, **SOURCE_DEVICE)
     E = da.energy(run)
     assert np.all(np.diff(E) <= 1e-12 * E[0])
     assert E[-1] < 0.1 * E[0]
 
 
 def test_tolerance_halving_changes_states_by_at_most_1e_8():
-    coarse = da.simulate("revolving", T20, **SEED)
-    fine = da.simulate("revolving", T20, rtol=5e-11, atol=5e-13, **SEED)
+    coarse = da.simulate("revolving", T20, **SOURCE_DEVICE)
+    fine = da.simulate("revolving", T20, rtol=5e-11, atol=5e-13, **SOURCE_DEVICE)
     assert _state_diff(coarse, fine) <= 1e-8
 
 
 def test_horizontal_release_stays_horizontal():
-    # Mirror symmetry about the x-axis (springs 1↔2, 3↔4) keeps q2 = q3 = 0 (seed figure 9).
-    run = da.simulate("stationary", T8, q0=(0.15, 0.0, 0.0), **SEED)
+    # Mirror symmetry about the x-axis (springs 1↔2, 3↔4) keeps q2 = q3 = 0 (source figure 9).
+    run = da.simulate("stationary", T8, q0=(0.15, 0.0, 0.0), **SOURCE_DEVICE)
     assert np.max(np.abs(run.q[1:])) <= 1e-12 and np.max(np.abs(run.qdot[1:])) <= 1e-12
     assert run.q[0].min() < -0.1  # it does oscillate through the centre
 
 
 def test_small_stationary_oscillation_is_not_flagged():
-    run = da.simulate("stationary", T8, q0=(0.01, 0.01, 0.01), **SEED)
+    run = da.simulate("stationary", T8, q0=(0.01, 0.01, 0.01), **SOURCE_DEVICE)
     assert not run.broken_down and not run.outside.any() and not run.spring_collapsed.any()
 
 
 def test_gentle_revolution_is_not_flagged():
-    assert not da.simulate("revolving", T20, gamma=1.0, **SEED).broken_down
+    assert not da.simulate("revolving", T20, gamma=1.0, **SOURCE_DEVICE).broken_down
 
 
 def _vertices_in_packaging_frame(run, i):
@@ -164,12 +164,12 @@ def _vertices_in_packaging_frame(run, i):
     q1, q2, q3 = run.q[:, i]
     angles = th + q3 + np.pi / 4 * np.array([-1, 1, 3, 5])
     # vertex − packaging centre, then turned by −θ
-    X, Y = q1 + SEED["d"] * np.cos(angles), q2 + SEED["d"] * np.sin(angles)
+    X, Y = q1 + SOURCE_DEVICE["d"] * np.cos(angles), q2 + SOURCE_DEVICE["d"] * np.sin(angles)
     return np.cos(th) * X + np.sin(th) * Y, -np.sin(th) * X + np.cos(th) * Y
 
 
 def test_fast_revolving_spinning_breaks_down():
-    run = da.simulate("revolving_spinning", T20, gamma=5.0, **SEED)
+    run = da.simulate("revolving_spinning", T20, gamma=5.0, **SOURCE_DEVICE)
     assert run.broken_down
     i = int(np.searchsorted(run.t, run.breakdown_time))
     x, y = _vertices_in_packaging_frame(run, i)
@@ -181,12 +181,12 @@ def test_fast_revolving_spinning_breaks_down():
     # t* = √(2·0.288/25) ≈ 0.152 s.  The springs (2k·q1 ≈ 6 N ≪ 25 N) delay it only a little.
     t_star = math.sqrt(2 * (0.5 - 0.3 / math.sqrt(2)) / 25)
     assert t_star <= run.breakdown_time <= 1.5 * t_star
-    assert np.max(np.hypot(run.q[0], run.q[1])) > 1.0  # it ends far outside (seed figure 13)
+    assert np.max(np.hypot(run.q[0], run.q[1])) > 1.0  # it ends far outside (source figure 13)
 
 
 def test_inverted_spring_is_flagged():
     # q = (0.3, 0.3): vertex 2 at (0.512, 0.512) lies beyond the packaging corner (0.5, 0.5).
-    run = da.simulate("stationary", np.linspace(0, 0.01, 3), q0=(0.3, 0.3, 0.0), **SEED)
+    run = da.simulate("stationary", np.linspace(0, 0.01, 3), q0=(0.3, 0.3, 0.0), **SOURCE_DEVICE)
     assert run.spring_collapsed[0] and run.outside[0] and run.breakdown_time == 0.0
 
 
@@ -248,7 +248,7 @@ def test_device_geometry_is_the_derivation_s():
     assert float(derivation.INERTIA.subs(values)) == pytest.approx(
         device.inertia(device.M, device.D), rel=1e-15)
     np.testing.assert_allclose(device.PSI, [float(psi) for psi in derivation.PSI], rtol=1e-15)
-    assert SEED == dict(k=device.K, m=device.M, h=device.H, d=device.D)
+    assert SOURCE_DEVICE == dict(k=device.K, m=device.M, h=device.H, d=device.D)
 
 
 @pytest.mark.parametrize("F", [0.0, 0.01, 0.5])
@@ -265,8 +265,8 @@ def test_kinematics_take_the_revolution_amplitude(F):
 
 def test_revolving_with_no_amplitude_is_stationary():
     q0 = (0.05, 0.02, 0.1)
-    still = da.simulate("stationary", T8, q0=q0, **SEED)
-    moved = da.simulate("revolving", T8, q0=q0, gamma=2.0, F=0.0, **SEED)
+    still = da.simulate("stationary", T8, q0=q0, **SOURCE_DEVICE)
+    moved = da.simulate("revolving", T8, q0=q0, gamma=2.0, F=0.0, **SOURCE_DEVICE)
     assert _state_diff(still, moved) == 0.0
 
 
@@ -353,7 +353,7 @@ def test_rotational_cubic_stiffness_matches_the_torque():
     from mems_accel import dual_axis_analysis as an
 
     q3 = 1e-2
-    acc = da.numpy_rhs(0.0, [0.0, 0.0, q3, 0.0, 0.0, 0.0], da.parameters(**SEED))[5]
+    acc = da.numpy_rhs(0.0, [0.0, 0.0, q3, 0.0, 0.0, 0.0], da.parameters(**SOURCE_DEVICE))[5]
     kappa = -acc * device.inertia(1.0, 0.3) / q3**3
     assert kappa == pytest.approx(an.rotational_cubic_stiffness(), rel=10 * q3**2)
 

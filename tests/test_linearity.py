@@ -1,4 +1,4 @@
-"""Linearity: exact γ_max against hand-derived cases and an independent root-finder, the seed's
+"""Linearity: exact γ_max against hand-derived cases and an independent root-finder, the source's
 series against the exact result, optimal damping, and the symbolic derivation."""
 
 import numpy as np
@@ -10,8 +10,8 @@ from mems_accel import linearity_analysis
 from mems_accel.derivation import linearity as der
 
 E_VALUES = [0.001, 0.01, 0.05, 0.1, 0.3, 0.7]
-SEED_OMEGA0 = [1.0, 5.0, 10.0]  # ω0 (rad/s) of the seed's figures 6–8
-SEED_LAM = [0.5, 2.5, 5.0]  # λ (1/s) of the seed's figures 6–8
+SOURCE_OMEGA0 = [1.0, 5.0, 10.0]  # ω0 (rad/s) of the source report's figures 6–8
+SOURCE_LAM = [0.5, 2.5, 5.0]  # λ (1/s) of the source report's figures 6–8
 RTOL = 1e-12
 
 
@@ -101,7 +101,7 @@ def test_broadcasting_and_binding_side():
     assert isinstance(lin.gamma_max_exact(1.0, 0.1, 0.05), float)
 
 
-# --- the seed's approximations ------------------------------------------------------------
+# --- the source report's approximations -----------------------------------------------------
 
 
 @pytest.mark.parametrize("zeta", [0.0, 0.05, 0.1, 0.25, 0.5, 0.6])
@@ -125,7 +125,7 @@ def test_series_not_applicable():
 
 
 def test_comparison_table():
-    rows = linearity_analysis.comparison_table(SEED_OMEGA0, SEED_LAM, [0.01, 0.1])
+    rows = linearity_analysis.comparison_table(SOURCE_OMEGA0, SOURCE_LAM, [0.01, 0.1])
     assert len(rows) == 18
     for row in rows:
         assert row["series_applicable"] == (not np.isnan(row["gamma_max_series"]))
@@ -166,7 +166,7 @@ def test_optimal_damping_tends_to_butterworth():
     assert 1 / np.sqrt(2) - zeta[-1] == pytest.approx(np.sqrt(2e-8) / 2 / np.sqrt(2), rel=1e-3)
 
 
-# --- the seed's damping claims, exact -----------------------------------------------------
+# --- the source report's damping claims, exact ----------------------------------------------
 
 
 @pytest.mark.parametrize("zeta", [0.05, 0.3, 0.58, 0.62, 1.0, 10.0])
@@ -177,7 +177,7 @@ def test_log_slope_against_finite_difference(zeta):
                                                            rel=1e-6)  # fmt: skip
 
 
-def test_damping_findings_contradict_seed():
+def test_damping_findings_contradict_source():
     f = linearity_analysis.damping_findings(0.05)
     assert f["increases_below_zeta_opt"] and f["decreases_above_zeta_opt"]
     assert not f["more_damping_lowers_gamma_max"]
@@ -214,7 +214,7 @@ def test_validation_of_zeta():
 
 
 def test_verify_passes_and_fails(monkeypatch):
-    assert linearity_analysis.verify([1.0, 10.0], SEED_LAM, [0.01, 0.1]) == []
+    assert linearity_analysis.verify([1.0, 10.0], SOURCE_LAM, [0.01, 0.1]) == []
     def wrong_scan(omega0, lam, E):
         return 1.01 * lin.gamma_max_exact(omega0, lam, E), 1
 
@@ -242,7 +242,7 @@ def test_series_coefficients_by_binomial_expansion():
 
 
 def test_series_coefficients_by_fit():
-    # Fit r − 1 against γ² and γ⁴ at small γ, numerically from seed eq 27.
+    # Fit r − 1 against γ² and γ⁴ at small γ, numerically from source eq. 27.
     omega0, lam = 2.0, 0.3
     y = np.linspace(1e-4, 4e-3, 40) * omega0**2
     err = lin.response_ratio(np.sqrt(y), omega0, lam) - 1

@@ -31,8 +31,8 @@ def test_steady_state_solves_the_driven_equation():
 
 
 def test_printed_underdamped_solution_is_wrong_and_corrected_one_is_right():
-    d, seed = sa.derive(), sa.seed_forms()
-    assert sm.simplify(sa.operator(seed["q_h_eq25"])) != 0
+    d, printed = sa.derive(), sa.source_forms()
+    assert sm.simplify(sa.operator(printed["q_h_eq25"])) != 0
     assert sm.simplify(sa.operator(d.q_h["underdamped"])) == 0
 
 

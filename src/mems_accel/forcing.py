@@ -13,8 +13,8 @@ from mems_accel._validate import positive
 
 from mems_accel.derivation.single_axis import A_f, F_f, gamma_f, t
 
-SINUSOIDAL = F_f * sm.sin(gamma_f * t)  # f₁, seed §2.2.1
-POLYNOMIAL = A_f * t**4 / (t**4 + 1)  # f₂, seed eq (8)
+SINUSOIDAL = F_f * sm.sin(gamma_f * t)  # f₁, source report §2.2.1
+POLYNOMIAL = A_f * t**4 / (t**4 + 1)  # f₂, source eq. (8)
 
 
 @dataclass(frozen=True)
@@ -59,5 +59,5 @@ def sinusoidal(F, gamma):
 
 
 def polynomial(A):
-    """f₂(t) = A t⁴/(t⁴ + 1): a start from rest that settles at `A` [m] (seed eq 8)."""
+    """f₂(t) = A t⁴/(t⁴ + 1): a start from rest that settles at `A` [m] (source eq. 8)."""
     return Forcing(f"polynomial(A={A:g})", POLYNOMIAL.subs(A_f, positive("A", A)))

@@ -1,10 +1,10 @@
 """Maximum linear operating frequency of the single-axis accelerometer, exactly.
 
-The accelerometer reads the packaging acceleration through A ω0² ≈ γ² F (seed eq 41).  With
+The accelerometer reads the packaging acceleration through A ω0² ≈ γ² F (source eq. 41).  With
 
     r(γ) = A ω0² / (γ² F) = ω0² / √D,   D = (ω0² − γ²)² + (2λγ)²,
 
-it operates linearly at γ when |r(γ) − 1| ≤ E (seed eq 42).  ``γ_max`` here is the end of the
+it operates linearly at γ when |r(γ) − 1| ≤ E (source eq. 42).  ``γ_max`` here is the end of the
 first linear interval: the smallest γ > 0 beyond which |r − 1| exceeds E.  In the dimensionless
 variables ζ = λ/ω0, y = (γ/ω0)²,
 
@@ -21,7 +21,7 @@ Two facts organise everything below:
   exist only when r_max > 1 + E, and then come first.
 * The binding side is +E (response overshoots) for ζ < ζ_opt and −E (falls short) for
   ζ ≥ ζ_opt, where r_max(ζ_opt) = 1 + E.  γ_max grows with ζ below ζ_opt, jumps up at ζ_opt and
-  falls above it, so ζ_opt maximises γ_max — contrary to the seed's "more damping lowers γ_max".
+  falls above it, so ζ_opt maximises γ_max — contrary to the source's "more damping lowers γ_max".
 
 A peak that touches 1 + E (tangent) does not end the linear interval: |r − 1| ≤ E still holds
 there.  Peaks within ``PEAK_RTOL`` of 1 + E count as touching, so rounding cannot flip the result.
@@ -71,7 +71,7 @@ def _scalar_or_array(x):
 
 
 def response_ratio(gamma, omega0, lam):
-    """r(γ) = A ω0² / (γ² F), from the full amplitude (seed eq 27).
+    """r(γ) = A ω0² / (γ² F), from the full amplitude (source eq. 27).
 
     Parameters
     ----------
@@ -182,7 +182,7 @@ def binding_side(omega0, lam, E):
 
 
 def gamma_max_series(omega0, lam, E):
-    """Seed eq 45 bound (E for the misprinted N): ω0² √(E/(ω0² − 2λ²)).
+    """Source eq. 45 bound (E for the misprinted N): ω0² √(E/(ω0² − 2λ²)).
 
     Parameters
     ----------
@@ -202,7 +202,7 @@ def gamma_max_series(omega0, lam, E):
 
 
 def gamma_max_small_damping(omega0, E):
-    """Seed eq 46 (E for N): ω0 √E, the λ ≪ ω0 limit of :func:`gamma_max_series`."""
+    """Source eq. 46 (E for N): ω0 √E, the λ ≪ ω0 limit of :func:`gamma_max_series`."""
     omega0, _, E = np.broadcast_arrays(*validate(omega0, 0.0, E))
     return _scalar_or_array(omega0 * np.sqrt(E))
 

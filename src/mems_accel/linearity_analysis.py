@@ -37,7 +37,7 @@ def _scan_grid(omega0, zeta, E, n, refine_peak):
 def gamma_max_scan(omega0, lam, E, *, n=4000, refine_peak=True, xtol=1e-14):
     """γ_max by a dense scan of |r − 1| − E and `scipy.optimize.brentq`, for cross-checks.
 
-    Independent of the quadratics: it evaluates seed eq 27 directly and brackets the first
+    Independent of the quadratics: it evaluates source eq. 27 directly and brackets the first
     sample where |r − 1| > E.
 
     Parameters
@@ -72,7 +72,7 @@ def gamma_max_scan(omega0, lam, E, *, n=4000, refine_peak=True, xtol=1e-14):
 
 
 def damping_findings(E, zeta=None):
-    """The seed's damping claims tested against the exact γ_max, as data.
+    """The source report's damping claims tested against the exact γ_max, as data.
 
     Parameters
     ----------
@@ -89,7 +89,7 @@ def damping_findings(E, zeta=None):
         and ``decreases_above_zeta_opt`` (bools); ``slope_at_largest_zeta`` (→ −1);
         ``more_damping_lowers_gamma_max`` and ``gamma_max_proportional_to_inverse_lambda``,
         each True only if it holds at every sampled ζ; and ``omega0_slope_below``, the range of
-        d ln γ_max/d ln ω0 = 1 − slope at fixed λ (the seed's §5 "raising ω0 raises γ_max").
+        d ln γ_max/d ln ω0 = 1 − slope at fixed λ (the source's §5 "raising ω0 raises γ_max").
     """
     zeta = np.geomspace(1e-3, 1e3, 400) if zeta is None else np.asarray(zeta, dtype=float)
     opt = lin.optimal_damping_ratio(E)
@@ -119,7 +119,7 @@ def _relative_error(approx, exact):
 
 
 def comparison_table(omega0, lam, E):
-    """Exact γ_max against the seed's two approximations, one row per (ω0, λ, E).
+    """Exact γ_max against the source report's two approximations, one row per (ω0, λ, E).
 
     Parameters
     ----------

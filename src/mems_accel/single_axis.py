@@ -1,4 +1,4 @@
-"""Single-axis accelerometer: the numerical model (seed §2.2, §3.1).
+"""Single-axis accelerometer: the numerical model (source report §2.2, §3.1).
 
 The equation of motion is eq (7), q̈ + 2λq̇ + ω₀²q = −f̈, derived in
 :mod:`mems_accel.derivation.single_axis`.  These functions are written in NumPy on their own;

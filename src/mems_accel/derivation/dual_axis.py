@@ -6,10 +6,10 @@ corner to corner by four linear spring-dampers (stiffness ``k_j``, damping ``c``
 ``[f(t), g(t)]`` and it is turned by ``θ(t)``.  The coordinates are
 
 * ``q1, q2`` – position of the proof mass centre relative to the packaging centre, *in the
-  inertial axes*, so ``r_cm = [f + q1, g + q2]`` (seed eq 10);
+  inertial axes*, so ``r_cm = [f + q1, g + q2]`` (source eq. 10);
 * ``q3`` – rotation of the proof mass relative to the packaging.
 
-:func:`derive` builds, in order, the vertices α_j, β_j (seed eqs 16–19), the spring lengths ℓ_j,
+:func:`derive` builds, in order, the vertices α_j, β_j (source eqs. 16–19), the spring lengths ℓ_j,
 the potential energy U (eq 15), the kinetic energy T (eq 9 in full), the Lagrangian, the Rayleigh
 dissipation function ``Σ c/2 ℓ̇_j²`` and the Euler–Lagrange equations with dissipation (eq 22,
 with partial derivatives), for general prescribed ``f, g, θ`` and ``k1..k4, c``.
@@ -36,7 +36,7 @@ udot = u.diff(t)  # generalized accelerations
 
 PSI = (-sm.pi / 4, sm.pi / 4, 3 * sm.pi / 4, 5 * sm.pi / 4)  # vertex angles ψ_j in the body frames
 ELL0 = h / sm.sqrt(2) - d  # rest length of every spring [m]
-INERTIA = m * d**2 / 3  # I_zz of the proof mass about its centre (seed eq 12) [kg m²]
+INERTIA = m * d**2 / 3  # I_zz of the proof mass about its centre (source eq. 12) [kg m²]
 
 # Plain symbols that replace the dynamic ones, for code generation and for printing: sympy.latex
 # renders "qdot1" as \dot{q}_{1}, "thetaddot" as \ddot{\theta}, and so on.
@@ -97,12 +97,12 @@ def _perp(a):
 
 
 def position_of_centre():
-    """r_cm = [f + q1, g + q2] (seed eq 10), shape (2, 1)."""
+    """r_cm = [f + q1, g + q2] (source eq. 10), shape (2, 1)."""
     return sm.Matrix([f + q[0], g + q[1]])
 
 
 def vertices():
-    """Vertices α_j of the proof mass and β_j of the packaging (seed eqs 16–19), j = 1..4.
+    """Vertices α_j of the proof mass and β_j of the packaging (source eqs. 16–19), j = 1..4.
 
     α_j sits at distance d from r_cm at angle θ + q3 + ψ_j, β_j at distance h/√2 from the
     packaging centre at angle θ + ψ_j; spring j joins α_j to β_j.  (The checks of the errata
@@ -120,14 +120,14 @@ def spring_lengths(alpha, beta):
 
 
 def potential_energy(ell):
-    """U = ½ Σ k_j (ℓ_j − (h/√2 − d))² (seed eq 15)."""
+    """U = ½ Σ k_j (ℓ_j − (h/√2 − d))² (source eq. 15)."""
     return sum(kj * (lj - ELL0) ** 2 for kj, lj in zip(k, ell)) / 2
 
 
 def kinetic_energy():
     """T = ½ m |ṙ_cm|² + ½ I (θ̇ + q̇3)², in full.
 
-    The seed (eqs 11, 13, 14) drops ḟ² + ġ² and θ̇², which do not involve q̇ and so add nothing
+    The source (eqs 11, 13, 14) drops ḟ² + ġ² and θ̇², which do not involve q̇ and so add nothing
     to the equations of motion; it also writes θ̇q̇ where θ̇q̇3 is meant.
     """
     v = position_of_centre().diff(t)
@@ -135,12 +135,12 @@ def kinetic_energy():
 
 
 def rayleigh_dissipation(ell):
-    """F = Σ c/2 ℓ̇_j² (the seed's eq 21 has ℓ_j², which dissipates nothing)."""
+    """F = Σ c/2 ℓ̇_j² (the source report's eq 21 has ℓ_j², which dissipates nothing)."""
     return sum(c * lj.diff(t) ** 2 for lj in ell) / 2
 
 
 def euler_lagrange(T, U, F):
-    """Residuals d/dt ∂L/∂q̇_i − ∂L/∂q_i + ∂F/∂q̇_i (seed eq 22 with partials), shape (3, 1).
+    """Residuals d/dt ∂L/∂q̇_i − ∂L/∂q_i + ∂F/∂q̇_i (source eq. 22 with partials), shape (3, 1).
 
     U depends on q only and T on q̇ only (q enters T nowhere), so ∂L/∂q̇ = ∂T/∂q̇ and
     ∂L/∂q = −∂U/∂q; splitting L this way saves differentiating the square roots twice.

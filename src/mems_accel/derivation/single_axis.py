@@ -1,4 +1,4 @@
-"""Single-axis accelerometer, derived with SymPy (seed §2.2 and §3.1).
+"""Single-axis accelerometer, derived with SymPy (source report §2.2 and §3.1).
 
 A point proof mass m sits on a spring k inside a packaging whose centroid follows a
 prescribed f(t).  The coordinate q₁ is the proof mass's displacement from the centroid.
@@ -21,13 +21,13 @@ gamma = sm.Symbol("gamma", positive=True)
 f = sm.Function("f", real=True)(t)
 q = sm.Function("q_1", real=True)(t)
 qd, qdd = q.diff(t), q.diff(t, 2)
-C1, C2 = sm.symbols("A B")  # the seed's names for the homogeneous constants
-# Parameters of the packaging motions, named as in the seed (A clashes with the constant
-# above, hence the suffix; both print as the seed's letters).
+C1, C2 = sm.symbols("A B")  # the source report's names for the homogeneous constants
+# Parameters of the packaging motions, named as in the source report (A clashes with the constant
+# above, hence the suffix; both print as the source report's letters).
 A_f = sm.Symbol("A", positive=True)
 F_f, gamma_f = F, gamma
 
-# ω₀² = k/m and 2λ = c/m (seed, below eq 6), as substitutions from (k, c) to (ω₀, λ).
+# ω₀² = k/m and 2λ = c/m (source report, below eq 6), as substitutions from (k, c) to (ω₀, λ).
 TO_OMEGA_LAMBDA = {k: m * omega0**2, c: 2 * m * lam}
 
 
@@ -59,7 +59,7 @@ def euler_lagrange(L, R, coord):
     return L.diff(speed).diff(t) - L.diff(coord) + R.diff(speed)
 
 
-SPRING_LENGTH = q + h / 2  # seed §2.2: from the packaging's left wall to the proof mass
+SPRING_LENGTH = q + h / 2  # source report §2.2: from the packaging's left wall to the proof mass
 SPRING_REST_LENGTH = h / 2
 
 
@@ -89,12 +89,12 @@ def _stationary_points(amplitude):
     num, den = sm.fraction(sm.cancel(sm.solve(bracket.subs(gamma, sm.sqrt(x)), x)[0]))
     if num.could_extract_minus_sign():
         num, den = -num, -den
-    gamma3 = sm.sqrt(num) / sm.sqrt(den)  # = ω₀²/√(ω₀² − 2λ²), written as the seed does
+    gamma3 = sm.sqrt(num) / sm.sqrt(den)  # = ω₀²/√(ω₀² − 2λ²), written as the source report does
     return dA, [sm.Integer(0), -gamma3, gamma3], gamma3
 
 
 def _homogeneous():
-    """Solutions of q̈ + 2λq̇ + ω₀²q = 0 in the seed's three forms (eq 23–25, t restored)."""
+    """Solutions of q̈ + 2λq̇ + ω₀²q = 0 in the source's three forms (eq 23–25, t restored)."""
     s = sm.sqrt(lam**2 - omega0**2)
     w = sm.sqrt(omega0**2 - lam**2)
     return {
@@ -104,7 +104,7 @@ def _homogeneous():
     }
 
 
-# q_p(0) and q̇_p(0), kept symbolic so the constants read as in the seed's eq (29)–(34).
+# q_p(0) and q̇_p(0), kept symbolic so the constants read as in the source report's eq (29)–(34).
 qp0, qpd0 = sm.symbols(r"q_{1p}(0) \dot{q}_{1p}(0)")
 
 
@@ -139,11 +139,11 @@ def operator(expr):
     return expr.diff(t, 2) + 2 * lam * expr.diff(t) + omega0**2 * expr
 
 
-def seed_forms():
-    """The seed's printed equations that the checks compare with, as SymPy expressions.
+def source_forms():
+    """The source report's printed equations that the checks compare with, as SymPy expressions.
 
-    These are quotations of the seed (its eq 3, 6, 25, 29–35, 37), kept here so that each
-    correction in the errata is computed against exactly what the seed prints.
+    These are quotations of the source report (its eq 3, 6, 25, 29–35, 37), kept here so that each
+    correction in the errata is computed against exactly what the source report prints.
     """
     fd = f.diff(t)
     s = sm.sqrt(lam**2 - omega0**2)
@@ -177,11 +177,11 @@ def _check(name, claim, residual, expect_zero=True):
     return {"name": name, "claim": claim, "residual": sm.latex(residual), "passed": bool(passed)}
 
 
-def _constants_checks(d, seed):
+def _constants_checks(d, printed):
     at_rest = {qp0: d.q_p.subs(t, 0), qpd0: d.q_p.diff(t).subs(t, 0)}
     rows = []
     for regime, derived in d.constants.items():
-        residual = sum((derived[s] - seed["constants"][regime][s]) ** 2 for s in (C1, C2))
+        residual = sum((derived[s] - printed["constants"][regime][s]) ** 2 for s in (C1, C2))
         rows.append(_check(f"constants_{regime}", f"eq (29)-(34): constants, {regime}", residual))
         full = (d.q_h[regime] + d.q_p).subs(derived).subs(at_rest)
         start = full.subs(t, 0) ** 2 + full.diff(t).subs(t, 0) ** 2
@@ -189,7 +189,7 @@ def _constants_checks(d, seed):
     return rows
 
 
-def _homogeneous_checks(d, seed):
+def _homogeneous_checks(d, printed):
     rows = []
     for regime, q_h in d.q_h.items():
         residual = operator(q_h)
@@ -197,7 +197,7 @@ def _homogeneous_checks(d, seed):
             residual = residual.subs(omega0, lam)
         rows.append(_check(f"q_h_{regime}", f"eq (23)-(25): {regime} solves the homogeneous ODE", residual))
     rows.append(_check("q_h_eq25_as_printed", "eq (25) as printed (no t) does not solve it",
-                       operator(seed["q_h_eq25"]), expect_zero=False))
+                       operator(printed["q_h_eq25"]), expect_zero=False))
     return rows
 
 
@@ -217,26 +217,28 @@ _s = sm.Symbol("s", positive=True)
 
 def checks():
     """Substitute every result back and simplify; one row per claim, with its residual."""
-    d, seed = derive(), seed_forms()
+    d, printed = derive(), source_forms()
     A_, op = d.amplitude, d.phase_arg
     cos_phi, sin_phi = sm.re(op) / sm.Abs(op), sm.im(op) / sm.Abs(op)
-    seed_eom = euler_lagrange(seed["T_eq3"] - d.U, d.R, q)
+    source_eom = euler_lagrange(printed["T_eq3"] - d.U, d.R, q)
     rows = [
-        _check("eom", "eq (6)-(7): Euler-Lagrange with dissipation", d.eom_normal - seed["eom_eq6"]),
+        _check("eom", "eq (6)-(7): Euler-Lagrange with dissipation",
+               d.eom_normal - printed["eom_eq6"]),
         _check("eom_without_fdot2", "eq (3): dropping m fdot^2/2 leaves the equation unchanged",
-               seed_eom - d.eom),
-        _check("T_difference", "eq (3): T minus the seed's T is free of q", (d.T - seed["T_eq3"]).diff(q)
-               + (d.T - seed["T_eq3"]).diff(qd)),
+               source_eom - d.eom),
+        _check("T_difference", "eq (3): T minus the source report's T is free of q",
+               (d.T - printed["T_eq3"]).diff(q) + (d.T - printed["T_eq3"]).diff(qd)),
         _check("steady_state", "eq (26): q_p solves the driven ODE", operator(d.q_p) - d.forcing),
         _check("amplitude", "eq (27): |Z| is the printed amplitude",
                A_ - gamma**2 * F / sm.sqrt((omega0**2 - gamma**2) ** 2 + (2 * lam * gamma) ** 2)),
         _check("phase", "eq (26), (28): q_p = A sin(gamma t - phi)",
                A_ * (sm.sin(gamma * t) * cos_phi - sm.cos(gamma * t) * sin_phi) - d.q_p),
-        *_homogeneous_checks(d, seed),
-        *_constants_checks(d, seed),
-        _check("dA_dgamma", "eq (35): derivative of the amplitude", d.dA_dgamma - seed["dA_eq35"]),
+        *_homogeneous_checks(d, printed),
+        *_constants_checks(d, printed),
+        _check("dA_dgamma", "eq (35): derivative of the amplitude",
+               d.dA_dgamma - printed["dA_eq35"]),
         _check("resonance", "eq (37): gamma_3, where omega0^2 - 2 lambda^2 = s^2 > 0",
-               (d.resonance - seed["gamma3_eq37"]).subs(omega0, sm.sqrt(2 * lam**2 + _s**2))),
+               (d.resonance - printed["gamma3_eq37"]).subs(omega0, sm.sqrt(2 * lam**2 + _s**2))),
         *_limit_checks(d),
         _check("lagrangian_has_U", "eq (4): T - L is the spring energy, not zero", d.T - d.L,
                expect_zero=False),
