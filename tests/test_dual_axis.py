@@ -7,8 +7,8 @@ import numpy as np
 import pytest
 import sympy as sm
 
-from mems_accel import dual_axis as da
-from mems_accel.derivation import dual_axis as derivation
+from mems_accel import dual_axis
+from mems_accel.derivation import dual_axis as da
 
 SOURCE_DEVICE = dict(k=10.0, m=1.0, h=1.0, d=0.3)  # source report §2.3.1 [N/m, kg, m, m]
 T8 = np.linspace(0.0, 8.0, 801)  # figure 9 span [s]
@@ -26,18 +26,20 @@ def _state_diff(a, b):
 def test_natural_frequencies_equal_springs(k, m):
     # Hand: K = Σ k e_j e_jᵀ = 2k·1 in translation, 0 in rotation; M = diag(m, m, m d²/3).
     expected = [0.0, math.sqrt(2 * k / m), math.sqrt(2 * k / m)]
-    np.testing.assert_allclose(da.natural_frequencies(k=k, m=m), expected, rtol=1e-12, atol=1e-12)
+    np.testing.assert_allclose(
+        dual_axis.natural_frequencies(k=k, m=m), expected, rtol=1e-12, atol=1e-12
+    )
 
 
 def test_natural_frequencies_unequal_springs():
     # Hand: K_trans = ½[[S, s], [s, S]], S = Σk = 10, s = −k1 + k2 − k3 + k4 = 2, so
     # ω² = (S ∓ s)/(2m) = 4 and 6 for m = 1.
-    omega = da.natural_frequencies(k=[1.0, 2.0, 3.0, 4.0], m=1.0)
+    omega = dual_axis.natural_frequencies(k=[1.0, 2.0, 3.0, 4.0], m=1.0)
     np.testing.assert_allclose(omega, [0.0, 2.0, math.sqrt(6.0)], rtol=1e-12, atol=1e-12)
 
 
 def test_source_frequency_is_sqrt20_rad_per_s_not_sqrt10_hz():
-    omega = da.natural_frequencies(**SOURCE_DEVICE)
+    omega = dual_axis.natural_frequencies(**SOURCE_DEVICE)
     assert omega[1] == pytest.approx(math.sqrt(20.0), rel=1e-12)
     assert omega[1] != pytest.approx(2 * math.pi * math.sqrt(10.0), rel=1e-3)
 
@@ -46,47 +48,56 @@ def test_source_frequency_is_sqrt20_rad_per_s_not_sqrt10_hz():
 
 
 def _random_case(rng):
-    p = da.parameters(k=rng.uniform(1, 20, 4), m=rng.uniform(0.5, 2), h=1.0,
-                      d=rng.uniform(0.1, 0.6), c=rng.uniform(0, 2))
+    p = dual_axis.parameters(
+        k=rng.uniform(1, 20, 4),
+        m=rng.uniform(0.5, 2),
+        h=1.0,
+        d=rng.uniform(0.1, 0.6),
+        c=rng.uniform(0, 2),
+    )
     x = np.concatenate([rng.uniform(-0.2, 0.2, 3), rng.normal(size=3)])
     return p, x, rng.uniform(0, 20), rng.uniform(0.2, 5)
 
 
-@pytest.mark.parametrize("motion", da.MOTIONS)
+@pytest.mark.parametrize("motion", dual_axis.MOTIONS)
 def test_generated_rhs_matches_numpy_rhs(motion):
     rng = np.random.default_rng(7)
     for _ in range(20):
         p, x, t, gamma = _random_case(rng)
-        generated = da.make_rhs(motion, gamma)(t, x, p)
-        hand = da.numpy_rhs(t, x, p, motion=motion, gamma=gamma)
+        generated = dual_axis.make_rhs(motion, gamma)(t, x, p)
+        hand = dual_axis.numpy_rhs(t, x, p, motion=motion, gamma=gamma)
         assert np.max(np.abs(generated - hand)) <= 1e-12 * np.max(np.abs(hand))
 
 
 def test_numpy_rhs_is_vectorised_over_states():
     rng = np.random.default_rng(3)
-    p = da.parameters(k=[9.0, 10.0, 11.0, 12.0], c=0.2)
+    p = dual_axis.parameters(k=[9.0, 10.0, 11.0, 12.0], c=0.2)
     x = np.vstack([rng.uniform(-0.1, 0.1, (3, 5)), rng.normal(size=(3, 5))])
     t = rng.uniform(0, 5, 5)
     motion = dict(motion="revolving_spinning", gamma=2.0)
-    columns = np.column_stack([da.numpy_rhs(t[i], x[:, i], p, **motion) for i in range(5)])
-    np.testing.assert_allclose(da.numpy_rhs(t, x, p, **motion), columns, rtol=1e-14, atol=1e-14)
+    columns = np.column_stack([dual_axis.numpy_rhs(t[i], x[:, i], p, **motion) for i in range(5)])
+    np.testing.assert_allclose(
+        dual_axis.numpy_rhs(t, x, p, **motion), columns, rtol=1e-14, atol=1e-14
+    )
 
 
 def test_kinematics_match_sympy_derivatives():
     tt, gamma = sm.Symbol("t"), 1.7
     exprs = (sm.cos(gamma * tt), sm.sin(gamma * tt), tt / (2 * sm.pi))  # F = g0 = 1, θ = t/(2π)
     series = [*exprs, *(e.diff(tt) for e in exprs), *(e.diff(tt, 2) for e in exprs)]
-    r = da.kinematics("revolving_spinning", gamma)
+    r = dual_axis.kinematics("revolving_spinning", gamma)
     for t in (0.0, 0.4, 3.3):
         expected = [float(e.subs(tt, t)) for e in series]
         np.testing.assert_allclose(r(t), expected, rtol=1e-14, atol=1e-15)
-    assert da.kinematics("revolving", gamma)(0.4)[2::3] == (0.0, 0.0, 0.0)
-    assert da.kinematics("stationary")(0.4) == (0.0,) * 9
+    assert dual_axis.kinematics("revolving", gamma)(0.4)[2::3] == (0.0, 0.0, 0.0)
+    assert dual_axis.kinematics("stationary")(0.4) == (0.0,) * 9
 
 
 def test_rest_is_an_equilibrium():
-    p = da.parameters(**SOURCE_DEVICE)
-    np.testing.assert_allclose(da.make_rhs("stationary")(0.0, np.zeros(6), p), 0.0, atol=1e-15)
+    p = dual_axis.parameters(**SOURCE_DEVICE)
+    np.testing.assert_allclose(
+        dual_axis.make_rhs("stationary")(0.0, np.zeros(6), p), 0.0, atol=1e-15
+    )
 
 
 # --- simulation -------------------------------------------------------------------------------
@@ -94,7 +105,7 @@ def test_rest_is_an_equilibrium():
 
 @pytest.fixture(scope="module")
 def stationary_run():
-    return da.simulate("stationary", T8, q0=(0.1, -0.05, 0.2), **SOURCE_DEVICE)
+    return dual_axis.simulate("stationary", T8, q0=(0.1, -0.05, 0.2), **SOURCE_DEVICE)
 
 
 def test_result_shapes_and_readonly(stationary_run):
@@ -111,51 +122,51 @@ def test_result_shapes_and_readonly(stationary_run):
 
 def test_lengths_match_generated_lengths(stationary_run):
     r = stationary_run
-    num = derivation.generate_numeric()
+    num = da.generate_numeric()
     generated = np.array(num.lengths(r.q, np.zeros((9, r.t.size)), r.p.tolist()))
     np.testing.assert_allclose(r.lengths, generated, rtol=1e-13)
 
 
 def test_energy_conserved_with_stationary_packaging(stationary_run):
-    E = da.energy(stationary_run)
+    E = dual_axis.energy(stationary_run)
     assert np.max(np.abs(E - E[0])) / E[0] <= 1e-9
-    run, num = stationary_run, derivation.generate_numeric()
+    run, num = stationary_run, da.generate_numeric()
     np.testing.assert_allclose(E, num.energy(run.q, run.qdot, run.p.tolist()), rtol=1e-12)
 
 
 def test_energy_refuses_moving_packaging():
-    run = da.simulate("revolving", np.linspace(0, 0.1, 3))
+    run = dual_axis.simulate("revolving", np.linspace(0, 0.1, 3))
     with pytest.raises(ValueError, match="`result`"):
-        da.energy(run)
+        dual_axis.energy(run)
 
 
 def test_damped_energy_decays_monotonically():
-    run = da.simulate("stationary", T8, q0=(0.1, -0.05, 0.2), c=0.5, **SOURCE_DEVICE)
-    E = da.energy(run)
+    run = dual_axis.simulate("stationary", T8, q0=(0.1, -0.05, 0.2), c=0.5, **SOURCE_DEVICE)
+    E = dual_axis.energy(run)
     assert np.all(np.diff(E) <= 1e-12 * E[0])
     assert E[-1] < 0.1 * E[0]
 
 
 def test_tolerance_halving_changes_states_by_at_most_1e_8():
-    coarse = da.simulate("revolving", T20, **SOURCE_DEVICE)
-    fine = da.simulate("revolving", T20, rtol=5e-11, atol=5e-13, **SOURCE_DEVICE)
+    coarse = dual_axis.simulate("revolving", T20, **SOURCE_DEVICE)
+    fine = dual_axis.simulate("revolving", T20, rtol=5e-11, atol=5e-13, **SOURCE_DEVICE)
     assert _state_diff(coarse, fine) <= 1e-8
 
 
 def test_horizontal_release_stays_horizontal():
     # Mirror symmetry about the x-axis (springs 1↔2, 3↔4) keeps q2 = q3 = 0 (source figure 9).
-    run = da.simulate("stationary", T8, q0=(0.15, 0.0, 0.0), **SOURCE_DEVICE)
+    run = dual_axis.simulate("stationary", T8, q0=(0.15, 0.0, 0.0), **SOURCE_DEVICE)
     assert np.max(np.abs(run.q[1:])) <= 1e-12 and np.max(np.abs(run.qdot[1:])) <= 1e-12
     assert run.q[0].min() < -0.1  # it does oscillate through the centre
 
 
 def test_small_stationary_oscillation_is_not_flagged():
-    run = da.simulate("stationary", T8, q0=(0.01, 0.01, 0.01), **SOURCE_DEVICE)
+    run = dual_axis.simulate("stationary", T8, q0=(0.01, 0.01, 0.01), **SOURCE_DEVICE)
     assert not run.broken_down and not run.outside.any() and not run.spring_collapsed.any()
 
 
 def test_gentle_revolution_is_not_flagged():
-    assert not da.simulate("revolving", T20, gamma=1.0, **SOURCE_DEVICE).broken_down
+    assert not dual_axis.simulate("revolving", T20, gamma=1.0, **SOURCE_DEVICE).broken_down
 
 
 def _vertices_in_packaging_frame(run, i):
@@ -169,7 +180,7 @@ def _vertices_in_packaging_frame(run, i):
 
 
 def test_fast_revolving_spinning_breaks_down():
-    run = da.simulate("revolving_spinning", T20, gamma=5.0, **SOURCE_DEVICE)
+    run = dual_axis.simulate("revolving_spinning", T20, gamma=5.0, **SOURCE_DEVICE)
     assert run.broken_down
     i = int(np.searchsorted(run.t, run.breakdown_time))
     x, y = _vertices_in_packaging_frame(run, i)
@@ -186,7 +197,9 @@ def test_fast_revolving_spinning_breaks_down():
 
 def test_inverted_spring_is_flagged():
     # q = (0.3, 0.3): vertex 2 at (0.512, 0.512) lies beyond the packaging corner (0.5, 0.5).
-    run = da.simulate("stationary", np.linspace(0, 0.01, 3), q0=(0.3, 0.3, 0.0), **SOURCE_DEVICE)
+    run = dual_axis.simulate(
+        "stationary", np.linspace(0, 0.01, 3), q0=(0.3, 0.3, 0.0), **SOURCE_DEVICE
+    )
     assert run.spring_collapsed[0] and run.outside[0] and run.breakdown_time == 0.0
 
 
@@ -214,26 +227,26 @@ def test_inverted_spring_is_flagged():
 def test_invalid_arguments_are_named(kwargs, name):
     args = dict(motion="stationary", t=[0.0, 1.0]) | kwargs
     with pytest.raises(ValueError, match=f"`{name}`"):
-        da.simulate(**args)
+        dual_axis.simulate(**args)
 
 
 def test_unknown_motion_lists_the_valid_ones():
     with pytest.raises(ValueError, match="stationary, revolving, revolving_spinning"):
-        da.simulate("spinning", [0.0, 1.0])
+        dual_axis.simulate("spinning", [0.0, 1.0])
 
 
 def test_message_shows_the_bad_value():
     with pytest.raises(ValueError, match=r"`m` must be positive, got -1"):
-        da.simulate("stationary", [0.0, 1.0], m=-1)
+        dual_axis.simulate("stationary", [0.0, 1.0], m=-1)
 
 
 def test_integrator_failure_raises(monkeypatch):
     class Failed:
         success, message = False, "Required step size is less than spacing between numbers."
 
-    monkeypatch.setattr(da, "solve_ivp", lambda *args, **kwargs: Failed())
+    monkeypatch.setattr(dual_axis, "solve_ivp", lambda *args, **kwargs: Failed())
     with pytest.raises(RuntimeError, match="revolving_spinning.*step size"):
-        da.simulate("revolving_spinning", T8, gamma=5.0)
+        dual_axis.simulate("revolving_spinning", T8, gamma=5.0)
 
 
 # --- device geometry, drive amplitude -------------------------------------------------------
@@ -242,31 +255,36 @@ def test_integrator_failure_raises(monkeypatch):
 def test_device_geometry_is_the_derivation_s():
     from mems_accel import device
 
-    values = {derivation.m: device.M, derivation.h: device.H, derivation.d: device.D}
-    assert float(derivation.ELL0.subs(values)) == pytest.approx(
-        device.rest_length(device.H, device.D), rel=1e-15)
-    assert float(derivation.INERTIA.subs(values)) == pytest.approx(
-        device.inertia(device.M, device.D), rel=1e-15)
-    np.testing.assert_allclose(device.PSI, [float(psi) for psi in derivation.PSI], rtol=1e-15)
+    values = {da.m: device.M, da.h: device.H, da.d: device.D}
+    assert float(da.ELL0.subs(values)) == pytest.approx(
+        device.rest_length(device.H, device.D), rel=1e-15
+    )
+    assert float(da.INERTIA.subs(values)) == pytest.approx(
+        device.inertia(device.M, device.D), rel=1e-15
+    )
+    np.testing.assert_allclose(device.PSI, [float(psi) for psi in da.PSI], rtol=1e-15)
     assert SOURCE_DEVICE == dict(k=device.K, m=device.M, h=device.H, d=device.D)
 
 
 @pytest.mark.parametrize("F", [0.0, 0.01, 0.5])
 def test_kinematics_take_the_revolution_amplitude(F):
     gamma, t = 1.3, 0.7
-    f, g, theta, fd, gd, _, fdd, gdd, _ = da.kinematics("revolving", gamma, F=F)(t)
+    f, g, theta, fd, gd, _, fdd, gdd, _ = dual_axis.kinematics("revolving", gamma, F=F)(t)
     c, s = math.cos(gamma * t), math.sin(gamma * t)
-    np.testing.assert_allclose([f, g, fd, gd, fdd, gdd],
-                               [F * c, F * s, -F * gamma * s, F * gamma * c,
-                                -F * gamma**2 * c, -F * gamma**2 * s], rtol=1e-15, atol=1e-17)
+    np.testing.assert_allclose(
+        [f, g, fd, gd, fdd, gdd],
+        [F * c, F * s, -F * gamma * s, F * gamma * c, -F * gamma**2 * c, -F * gamma**2 * s],
+        rtol=1e-15,
+        atol=1e-17,
+    )
     with pytest.raises(ValueError, match="`F`"):
-        da.kinematics("revolving", gamma, F=-1.0)
+        dual_axis.kinematics("revolving", gamma, F=-1.0)
 
 
 def test_revolving_with_no_amplitude_is_stationary():
     q0 = (0.05, 0.02, 0.1)
-    still = da.simulate("stationary", T8, q0=q0, **SOURCE_DEVICE)
-    moved = da.simulate("revolving", T8, q0=q0, gamma=2.0, F=0.0, **SOURCE_DEVICE)
+    still = dual_axis.simulate("stationary", T8, q0=q0, **SOURCE_DEVICE)
+    moved = dual_axis.simulate("revolving", T8, q0=q0, gamma=2.0, F=0.0, **SOURCE_DEVICE)
     assert _state_diff(still, moved) == 0.0
 
 
@@ -274,11 +292,11 @@ def test_revolving_with_no_amplitude_is_stationary():
 
 
 def test_linear_jacobians_match_the_hand_linearisation():
-    from mems_accel import dual_axis_analysis as an
+    from mems_accel import dual_axis_analysis
 
     m, c, k = 1.5, 0.4, [9.0, 12.0, 10.0, 11.0]
-    p = da.parameters(k=k, m=m, c=c, d=0.3)
-    state, drive = an.linear_jacobians(p)
+    p = dual_axis.parameters(k=k, m=m, c=c, d=0.3)
+    state, drive = dual_axis_analysis.linear_jacobians(p)
     # Hand: K_t = ½[[S, s], [s, S]], S = Σk, s = −k1 + k2 − k3 + k4; C_t = 2c·1; no rotational
     # stiffness or damping (springs radial and unstressed at rest).
     S, s = sum(k), -k[0] + k[1] - k[2] + k[3]
@@ -297,69 +315,76 @@ def test_linear_jacobians_match_the_hand_linearisation():
 def test_packaging_readout_turns_back_by_theta():
     from types import SimpleNamespace
 
-    from mems_accel import dual_axis_analysis as an
+    from mems_accel import dual_axis_analysis
 
     theta = np.array([0.0, math.pi / 2, math.pi, 0.3])
     q = np.array([[1.0, 1.0, 1.0, 2.0], [0.0, 0.0, 0.0, -1.0], [0.0] * 4])
     result = SimpleNamespace(q=q, packaging=np.vstack([np.zeros((2, 4)), theta]))
-    reading = an.packaging_readout(result)
+    reading = dual_axis_analysis.packaging_readout(result)
     # Hand: the x axis seen from axes turned by π/2 is −y, by π it is −x.
-    np.testing.assert_allclose(reading[:, :3], [[1.0, 0.0, -1.0], [0.0, -1.0, 0.0]],
-                               atol=1e-15)
+    np.testing.assert_allclose(reading[:, :3], [[1.0, 0.0, -1.0], [0.0, -1.0, 0.0]], atol=1e-15)
     c, s = math.cos(0.3), math.sin(0.3)
     np.testing.assert_allclose(reading[:, 3], [2 * c - s, -2 * s - c], rtol=1e-15)
 
 
 @pytest.mark.parametrize("eps", [0.01, 0.1, 0.5])
 def test_cross_axis_sensitivity_closed_forms_and_static_equilibrium(eps):
-    from mems_accel import dual_axis_analysis as an
+    from mems_accel import dual_axis_analysis
 
     pair = [10.0, 10.0 * (1 + eps), 10.0, 10.0 * (1 + eps)]  # a diagonal pair stiffer
     single = [10.0 * (1 + eps), 10.0, 10.0, 10.0]  # one spring stiffer
-    S, cross = an.cross_axis_sensitivity(pair)
+    S, cross = dual_axis_analysis.cross_axis_sensitivity(pair)
     assert cross == pytest.approx(eps / (2 + eps), rel=1e-12)
     assert S[0, 0] == pytest.approx(-(2 + eps) / (10.0 * ((2 + eps) ** 2 - eps**2)), rel=1e-12)
-    assert an.cross_axis_sensitivity(single)[1] == pytest.approx(eps / (4 + eps), rel=1e-12)
+    assert dual_axis_analysis.cross_axis_sensitivity(single)[1] == pytest.approx(
+        eps / (4 + eps), rel=1e-12
+    )
     a = 1e-2  # m/s²: deflection ~5e-4 m, nonlinear corrections ~(q/ℓ0)² ~ 1e-6
-    q, _ = an.static_deflection([a, 0.0], pair)
+    q, _ = dual_axis_analysis.static_deflection([a, 0.0], pair)
     assert abs(q[1] / q[0]) == pytest.approx(cross, rel=1e-5)
     np.testing.assert_allclose(q, S @ [a, 0.0], rtol=1e-5)
 
 
 def test_free_release_departs_from_a_line_as_amplitude_squared():
-    from mems_accel import dual_axis_analysis as an
+    from mems_accel import dual_axis_analysis
 
     # Along an axis or a diagonal the path stays straight by symmetry (the measure is a square
     # root of second moments: rounding of the release direction shows at √ε ~ 1e-8).
     for direction in (0.0, math.pi / 4):
-        assert an.path_departure(0.1, direction, 4.0, 801) < 1e-6
-    assert an.path_departure(0.1, math.pi / 8, 4.0, 801) > 0.05
+        assert dual_axis_analysis.path_departure(0.1, direction, 4.0, 801) < 1e-6
+    assert dual_axis_analysis.path_departure(0.1, math.pi / 8, 4.0, 801) > 0.05
     amplitudes = np.array([0.002, 0.004, 0.008])
-    departure = [an.path_departure(a, math.pi / 8, 4.0, 801) for a in amplitudes]
-    exponent, _ = an.power_law(amplitudes, departure)
+    departure = [dual_axis_analysis.path_departure(a, math.pi / 8, 4.0, 801) for a in amplitudes]
+    exponent, _ = dual_axis_analysis.power_law(amplitudes, departure)
     # Forces odd in q: the first correction is cubic, relative size (a/ℓ0)².
     assert exponent == pytest.approx(2.0, abs=0.02)
 
 
 def test_power_law_recovers_a_known_law():
-    from mems_accel import dual_axis_analysis as an
+    from mems_accel import dual_axis_analysis
 
     x = np.geomspace(1e-3, 1e-1, 7)
-    assert an.power_law(x, 3.0 * x**2.5) == pytest.approx((2.5, 3.0), rel=1e-12)
+    assert dual_axis_analysis.power_law(x, 3.0 * x**2.5) == pytest.approx((2.5, 3.0), rel=1e-12)
 
 
 def test_rotational_cubic_stiffness_matches_the_torque():
     from mems_accel import device
-    from mems_accel import dual_axis_analysis as an
+    from mems_accel import dual_axis_analysis
 
     q3 = 1e-2
-    acc = da.numpy_rhs(0.0, [0.0, 0.0, q3, 0.0, 0.0, 0.0], da.parameters(**SOURCE_DEVICE))[5]
+    acc = dual_axis.numpy_rhs(
+        0.0, [0.0, 0.0, q3, 0.0, 0.0, 0.0], dual_axis.parameters(**SOURCE_DEVICE)
+    )[5]
     kappa = -acc * device.inertia(1.0, 0.3) / q3**3
-    assert kappa == pytest.approx(an.rotational_cubic_stiffness(), rel=10 * q3**2)
+    assert kappa == pytest.approx(dual_axis_analysis.rotational_cubic_stiffness(), rel=10 * q3**2)
 
 
 def test_orbit_amplitude_closed_form():
-    from mems_accel import dual_axis_analysis as an
+    from mems_accel import dual_axis_analysis
 
-    assert an.orbit_amplitude(5.0) == pytest.approx(25.0 / 5.0, rel=1e-15)  # ω_t² = 20
-    assert an.orbit_amplitude(2.0, c=1.0) == pytest.approx(4.0 / math.hypot(16.0, 4.0), rel=1e-15)
+    assert dual_axis_analysis.orbit_amplitude(5.0) == pytest.approx(
+        25.0 / 5.0, rel=1e-15
+    )  # ω_t² = 20
+    assert dual_axis_analysis.orbit_amplitude(2.0, c=1.0) == pytest.approx(
+        4.0 / math.hypot(16.0, 4.0), rel=1e-15
+    )

@@ -5,9 +5,9 @@ import numpy as np
 import pytest
 import sympy as sm
 
-from mems_accel import linearity as lin
+from mems_accel import linearity
 from mems_accel import linearity_analysis
-from mems_accel.derivation import linearity as der
+from mems_accel.derivation import linearity as lin
 
 E_VALUES = [0.001, 0.01, 0.05, 0.1, 0.3, 0.7]
 SOURCE_OMEGA0 = [1.0, 5.0, 10.0]  # ω0 (rad/s) of the source report's figures 6–8
@@ -22,7 +22,7 @@ RTOL = 1e-12
 @pytest.mark.parametrize("omega0", [0.3, 1.0, 7.0])
 def test_undamped(omega0, E):
     # λ = 0: r = ω0²/|ω0² − γ²| first reaches 1 + E at γ² = ω0²(1 − 1/(1 + E)).
-    g, side = lin.gamma_max_exact(omega0, 0.0, E, return_side=True)
+    g, side = linearity.gamma_max_exact(omega0, 0.0, E, return_side=True)
     assert g == pytest.approx(omega0 * np.sqrt(1 - 1 / (1 + E)), rel=RTOL)
     assert side == 1
 
@@ -31,7 +31,7 @@ def test_undamped(omega0, E):
 def test_butterworth(E):
     # ζ = 1/√2: D/ω0⁴ = 1 + (γ/ω0)⁴, so r = 1 − E at γ = ω0((1 − E)⁻² − 1)^(1/4).
     omega0 = 3.0
-    g, side = lin.gamma_max_exact(omega0, omega0 / np.sqrt(2), E, return_side=True)
+    g, side = linearity.gamma_max_exact(omega0, omega0 / np.sqrt(2), E, return_side=True)
     assert g == pytest.approx(omega0 * ((1 - E) ** -2 - 1) ** 0.25, rel=RTOL)
     assert side == -1
 
@@ -39,10 +39,12 @@ def test_butterworth(E):
 @pytest.mark.parametrize("E", E_VALUES)
 def test_overdamped(E):
     # ζ = 1: D/ω0⁴ = (1 + y)², r = 1/(1 + y) = 1 − E at y = E/(1 − E).
-    assert lin.gamma_max_exact(2.0, 2.0, E) == pytest.approx(2 * np.sqrt(E / (1 - E)), rel=RTOL)
+    assert linearity.gamma_max_exact(2.0, 2.0, E) == pytest.approx(
+        2 * np.sqrt(E / (1 - E)), rel=RTOL
+    )
     # ζ = 3: D/ω0⁴ = y² + 34y + 1 = (y + 17)² − 288 = (1 − E)⁻², so y = √(288 + (1−E)⁻²) − 17.
     y = np.sqrt(288 + (1 - E) ** -2) - 17
-    g, side = lin.gamma_max_exact(0.5, 1.5, E, return_side=True)
+    g, side = linearity.gamma_max_exact(0.5, 1.5, E, return_side=True)
     assert g == pytest.approx(0.5 * np.sqrt(y), rel=1e-9)  # the hand formula cancels ~1e-10
     assert side == -1
 
@@ -52,15 +54,17 @@ def test_overdamped(E):
 def test_narrow_excursion_just_below_zeta_opt(E, delta):
     # With D/ω0⁴ = (y − y_p)² + D_min, y_p = 1 − 2ζ², D_min = 4ζ²(1 − ζ²), r = 1 + E at
     # y = y_p − √((1+E)⁻² − D_min): a window of width ∝ √δ around the peak of r.
-    zeta = lin.optimal_damping_ratio_closed_form(E) * (1 - delta)
+    zeta = linearity.optimal_damping_ratio_closed_form(E) * (1 - delta)
     y_p, d_min = 1 - 2 * zeta**2, 4 * zeta**2 * (1 - zeta**2)
     expected = np.sqrt(y_p - np.sqrt((1 + E) ** -2 - d_min))
-    g, side = lin.gamma_max_exact(1.0, zeta, E, return_side=True)
+    g, side = linearity.gamma_max_exact(1.0, zeta, E, return_side=True)
     assert g == pytest.approx(expected, rel=1e-10)
     assert side == 1
     assert linearity_analysis.gamma_max_scan(1.0, zeta, E) == pytest.approx((g, 1), rel=1e-9)
     if delta <= 1e-7:  # too narrow for a plain 400-point scan, which finds the −E crossing
-        coarse, coarse_side = linearity_analysis.gamma_max_scan(1.0, zeta, E, n=400, refine_peak=False)
+        coarse, coarse_side = linearity_analysis.gamma_max_scan(
+            1.0, zeta, E, n=400, refine_peak=False
+        )
         assert coarse_side == -1 and coarse > 1.4 * g
 
 
@@ -68,10 +72,10 @@ def test_tangent_peak_does_not_end_linear_range():
     # At r_max = 1 + E exactly the response touches the band edge at the peak √(1 − 2ζ²) and
     # stays in the band; γ_max is the −E crossing, beyond the peak.
     E = 0.05
-    zeta = lin.optimal_damping_ratio_closed_form(E)
-    g, side = lin.gamma_max_exact(1.0, zeta, E, return_side=True)
+    zeta = linearity.optimal_damping_ratio_closed_form(E)
+    g, side = linearity.gamma_max_exact(1.0, zeta, E, return_side=True)
     assert side == -1 and g > 1.4 * np.sqrt(1 - 2 * zeta**2)
-    assert lin.response_ratio(g, 1.0, zeta) == pytest.approx(1 - E, rel=1e-13)
+    assert linearity.response_ratio(g, 1.0, zeta) == pytest.approx(1 - E, rel=1e-13)
 
 
 # --- consistency: the band edge, the independent scan, broadcasting -----------------------
@@ -84,21 +88,23 @@ ZETA_GRID = [0.0, 0.01, 0.1, 0.3, 0.5, 0.6, 0.69, 0.7071, 0.75, 1.0, 2.0, 30.0]
 def test_band_edge_and_scan(zeta):
     omega0 = 4.0
     for E in E_VALUES:
-        g, side = lin.gamma_max_exact(omega0, zeta * omega0, E, return_side=True)
-        r = lin.response_ratio(g, omega0, zeta * omega0)
+        g, side = linearity.gamma_max_exact(omega0, zeta * omega0, E, return_side=True)
+        r = linearity.response_ratio(g, omega0, zeta * omega0)
         assert r - 1 == pytest.approx(side * E, rel=1e-11)
-        assert linearity_analysis.gamma_max_scan(omega0, zeta * omega0, E) == pytest.approx((g, side), rel=1e-10)
+        assert linearity_analysis.gamma_max_scan(omega0, zeta * omega0, E) == pytest.approx(
+            (g, side), rel=1e-10
+        )
         # Every γ below γ_max is inside the band (checked on a grid).
-        inside = lin.response_ratio(np.linspace(0, g, 500)[1:-1], omega0, zeta * omega0) - 1
+        inside = linearity.response_ratio(np.linspace(0, g, 500)[1:-1], omega0, zeta * omega0) - 1
         assert np.all(np.abs(inside) <= E)
 
 
 def test_broadcasting_and_binding_side():
-    g, side = lin.gamma_max_exact([[1.0], [2.0]], [0.1, 1.9], 0.05, return_side=True)
+    g, side = linearity.gamma_max_exact([[1.0], [2.0]], [0.1, 1.9], 0.05, return_side=True)
     assert g.shape == side.shape == (2, 2)
     assert side.tolist() == [[1, -1], [1, -1]]
-    assert lin.binding_side(2.0, [0.1, 1.9], 0.05).tolist() == [1, -1]
-    assert isinstance(lin.gamma_max_exact(1.0, 0.1, 0.05), float)
+    assert linearity.binding_side(2.0, [0.1, 1.9], 0.05).tolist() == [1, -1]
+    assert isinstance(linearity.gamma_max_exact(1.0, 0.1, 0.05), float)
 
 
 # --- the source report's approximations -----------------------------------------------------
@@ -107,21 +113,21 @@ def test_broadcasting_and_binding_side():
 @pytest.mark.parametrize("zeta", [0.0, 0.05, 0.1, 0.25, 0.5, 0.6])
 def test_series_error_vanishes_like_E(zeta):
     # (series − exact)/exact → a2 E/(2 a1²), with a1, a2 the γ², γ⁴ coefficients (ω0 = 1).
-    coef = der.series_coefficients()
-    a1, a2 = (float(coef[k].subs({der.omega0: 1, der.lam: zeta})) for k in (2, 4))
-    E = np.array([1e-4, 1e-5, 1e-6]) * min(1.0, (lin.peak_ratio(zeta) - 1) * 100)
-    err = lin.gamma_max_series(1.0, zeta, E) / lin.gamma_max_exact(1.0, zeta, E) - 1
+    coef = lin.series_coefficients()
+    a1, a2 = (float(coef[k].subs({lin.omega0: 1, lin.lam: zeta})) for k in (2, 4))
+    E = np.array([1e-4, 1e-5, 1e-6]) * min(1.0, (linearity.peak_ratio(zeta) - 1) * 100)
+    err = linearity.gamma_max_series(1.0, zeta, E) / linearity.gamma_max_exact(1.0, zeta, E) - 1
     assert np.all(np.diff(np.abs(err)) < 0)
     np.testing.assert_allclose(err / E, a2 / (2 * a1**2), rtol=2e-2, atol=1e-3)
 
 
 def test_series_not_applicable():
     omega0, lam = np.meshgrid([1.0, 5.0, 10.0], np.linspace(0, 10, 41))
-    g = lin.gamma_max_series(omega0, lam, 0.05)
+    g = linearity.gamma_max_series(omega0, lam, 0.05)
     assert np.all(np.isnan(g) == (omega0**2 <= 2 * lam**2))
-    assert np.isnan(lin.gamma_max_series(1.0, 1.0, 0.05))
-    assert lin.gamma_max_small_damping(2.0, 0.04) == pytest.approx(0.4, rel=RTOL)
-    assert lin.gamma_max_series(2.0, 0.0, 0.04) == pytest.approx(0.4, rel=RTOL)
+    assert np.isnan(linearity.gamma_max_series(1.0, 1.0, 0.05))
+    assert linearity.gamma_max_small_damping(2.0, 0.04) == pytest.approx(0.4, rel=RTOL)
+    assert linearity.gamma_max_series(2.0, 0.0, 0.04) == pytest.approx(0.4, rel=RTOL)
 
 
 def test_comparison_table():
@@ -133,7 +139,8 @@ def test_comparison_table():
         assert row["side"] in ("+E", "-E")
         exact = row["gamma_max_exact"]
         assert row["rel_err_small_damping"] == pytest.approx(
-            row["gamma_max_small_damping"] / exact - 1)
+            row["gamma_max_small_damping"] / exact - 1
+        )
     m = linearity_analysis.gamma_max_map(np.linspace(0, 2, 7), [0.01, 0.1])
     assert m["gamma_max_over_omega0"].shape == m["side"].shape == (2, 7)
     assert m["zeta_opt"].shape == (2,)
@@ -144,23 +151,25 @@ def test_comparison_table():
 
 @pytest.mark.parametrize("E", [1e-4, 0.01, 0.05, 0.1, 0.5, 0.9])
 def test_optimal_damping(E):
-    opt = lin.optimal_damping_ratio(E)
-    closed = lin.optimal_damping_ratio_closed_form(E)
+    opt = linearity.optimal_damping_ratio(E)
+    closed = linearity.optimal_damping_ratio_closed_form(E)
     assert opt.zeta == pytest.approx(closed, rel=1e-10)  # offset ~PEAK_RTOL, by design
     assert 2 * closed * np.sqrt(1 - closed**2) == pytest.approx(1 / (1 + E), rel=1e-13)
-    assert lin.peak_ratio(closed) == pytest.approx(1 + E, rel=1e-13)
+    assert linearity.peak_ratio(closed) == pytest.approx(1 + E, rel=1e-13)
     # The maximum over a ζ grid does not beat ζ_opt, and it beats the Butterworth ζ.
     zeta = np.linspace(0, 2, 4001)
-    assert np.max(lin.gamma_max_exact(1.0, zeta, E)) <= opt.gamma_max_over_omega0 * (1 + 1e-12)
+    assert np.max(linearity.gamma_max_exact(1.0, zeta, E)) <= opt.gamma_max_over_omega0 * (
+        1 + 1e-12
+    )
     assert opt.gamma_max_over_omega0 > opt.gamma_max_over_omega0_butterworth
     # Just below ζ_opt, γ_max drops to the peak of r at √(1 − 2ζ²).
-    below = lin.gamma_max_exact(1.0, opt.zeta * (1 - 1e-6), E)
+    below = linearity.gamma_max_exact(1.0, opt.zeta * (1 - 1e-6), E)
     assert below == pytest.approx(np.sqrt(1 - 2 * opt.zeta**2), rel=1e-2)
     assert below < opt.gamma_max_over_omega0
 
 
 def test_optimal_damping_tends_to_butterworth():
-    zeta = [lin.optimal_damping_ratio_closed_form(E) for E in (1e-2, 1e-4, 1e-6, 1e-8)]
+    zeta = [linearity.optimal_damping_ratio_closed_form(E) for E in (1e-2, 1e-4, 1e-6, 1e-8)]
     assert np.all(np.diff(zeta) > 0)
     # ζ_opt ≈ (1 − √(2E)/2)/√2 for small E.
     assert 1 / np.sqrt(2) - zeta[-1] == pytest.approx(np.sqrt(2e-8) / 2 / np.sqrt(2), rel=1e-3)
@@ -172,8 +181,8 @@ def test_optimal_damping_tends_to_butterworth():
 @pytest.mark.parametrize("zeta", [0.05, 0.3, 0.58, 0.62, 1.0, 10.0])
 def test_log_slope_against_finite_difference(zeta):
     E, h = 0.05, 1e-6
-    g = lin.gamma_max_exact(1.0, zeta * np.exp([-h, h]), E)
-    assert lin.log_slope_damping(zeta, E) == pytest.approx(np.diff(np.log(g))[0] / (2 * h),
+    g = linearity.gamma_max_exact(1.0, zeta * np.exp([-h, h]), E)
+    assert linearity.log_slope_damping(zeta, E) == pytest.approx(np.diff(np.log(g))[0] / (2 * h),
                                                            rel=1e-6)  # fmt: skip
 
 
@@ -203,20 +212,25 @@ def test_damping_findings_contradict_source():
 )
 def test_validation(kwargs, message):
     args = {"omega0": 1.0, "lam": 0.1, "E": 0.05} | kwargs
-    for f in (lin.gamma_max_exact, lin.gamma_max_series, linearity_analysis.gamma_max_scan):
+    for f in (
+        linearity.gamma_max_exact,
+        linearity.gamma_max_series,
+        linearity_analysis.gamma_max_scan,
+    ):
         with pytest.raises(ValueError, match=message):
             f(**args)
 
 
 def test_validation_of_zeta():
     with pytest.raises(ValueError, match="`zeta` must be non-negative and finite, got -1.0"):
-        lin.log_slope_damping(-1.0, 0.05)
+        linearity.log_slope_damping(-1.0, 0.05)
 
 
 def test_verify_passes_and_fails(monkeypatch):
     assert linearity_analysis.verify([1.0, 10.0], SOURCE_LAM, [0.01, 0.1]) == []
+
     def wrong_scan(omega0, lam, E):
-        return 1.01 * lin.gamma_max_exact(omega0, lam, E), 1
+        return 1.01 * linearity.gamma_max_exact(omega0, lam, E), 1
 
     monkeypatch.setattr(linearity_analysis, "gamma_max_scan", wrong_scan)
     with pytest.raises(AssertionError, match="quadratic root .* vs scan"):
@@ -228,15 +242,15 @@ def test_verify_passes_and_fails(monkeypatch):
 
 
 def test_symbolic_checks():
-    failed = [k for k, ok in der.checks().items() if not ok]
+    failed = [k for k, ok in lin.checks().items() if not ok]
     assert failed == []
 
 
 def test_series_coefficients_by_binomial_expansion():
     # r = (1 + u)^(-1/2) = 1 − u/2 + 3u²/8 − …, with u = b γ² + γ⁴/ω0⁴, b = (4λ² − 2ω0²)/ω0⁴.
-    w, l = der.omega0, der.lam
+    w, l = lin.omega0, lin.lam
     b = (4 * l**2 - 2 * w**2) / w**4
-    coef = der.series_coefficients()
+    coef = lin.series_coefficients()
     assert sm.simplify(coef[2] - (-b / 2)) == 0
     assert sm.simplify(coef[4] - (-1 / (2 * w**4) + 3 * b**2 / 8)) == 0
 
@@ -245,62 +259,66 @@ def test_series_coefficients_by_fit():
     # Fit r − 1 against γ² and γ⁴ at small γ, numerically from source eq. 27.
     omega0, lam = 2.0, 0.3
     y = np.linspace(1e-4, 4e-3, 40) * omega0**2
-    err = lin.response_ratio(np.sqrt(y), omega0, lam) - 1
+    err = linearity.response_ratio(np.sqrt(y), omega0, lam) - 1
     c3, c2, c1 = np.polyfit(y, err / y, 2)  # (r − 1)/γ² = a1 + a2 γ² + a3 γ⁴
-    coef = der.series_coefficients()
-    at = {der.omega0: omega0, der.lam: lam}
+    coef = lin.series_coefficients()
+    at = {lin.omega0: omega0, lin.lam: lam}
     assert c1 == pytest.approx(float(coef[2].subs(at)), rel=1e-8)
     assert c2 == pytest.approx(float(coef[4].subs(at)), rel=1e-4)
 
 
 def test_latex_strings():
-    tex = der.latex()
-    assert set(tex) == {"relative_error", "linearity_condition", "relative_error_series",
-                        "truncated_condition", "gamma_max_series", "gamma_max_small_damping"}
+    tex = lin.latex()
+    assert set(tex) == {
+        "relative_error",
+        "linearity_condition",
+        "relative_error_series",
+        "truncated_condition",
+        "gamma_max_series",
+        "gamma_max_small_damping",
+    }
     assert tex["gamma_max_series"] == (
-        r"\gamma_\mathrm{max} = \omega_{0}^{2} \sqrt{\frac{E}{\omega_{0}^{2} - 2 \lambda^{2}}}")
-    assert r"\left|" in tex["linearity_condition"] and "O\\left(\\gamma^{6}\\right)" in (
-        tex["relative_error_series"])
+        r"\gamma_\mathrm{max} = \omega_{0}^{2} \sqrt{\frac{E}{\omega_{0}^{2} - 2 \lambda^{2}}}"
+    )
+    assert (
+        r"\left|" in tex["linearity_condition"]
+        and "O\\left(\\gamma^{6}\\right)" in (tex["relative_error_series"])
+    )
 
 
 # --- ζ_opt in closed form, derived symbolically -------------------------------------------
 
 
 def test_symbolic_zeta_opt_checks_pass():
-    from mems_accel.derivation import linearity as derivation
-
-    assert all(derivation.zeta_opt_checks().values()), derivation.zeta_opt_checks()
+    assert all(lin.zeta_opt_checks().values()), lin.zeta_opt_checks()
 
 
 @pytest.mark.parametrize("E", [1e-4, 0.01, 0.05, 0.1, 0.3, 0.9])
 def test_symbolic_zeta_opt_matches_bisection_and_closed_form(E):
     import sympy as sm
 
-    from mems_accel.derivation import linearity as derivation
-
-    z = float(derivation.zeta_opt().subs(derivation.E, sm.Float(E, 30)))
+    z = float(lin.zeta_opt().subs(lin.E, sm.Float(E, 30)))
     # The bisection counts a peak within PEAK_RTOL of 1 + E as touching, which moves its ζ by
     # about PEAK_RTOL·r_max/|dr_max/dζ|, dr_max/dζ = −(1 − 2ζ²)/(2ζ²(1 − ζ²)^(3/2)).
     slope = (1 - 2 * z**2) / (2 * z**2 * (1 - z**2) ** 1.5)
-    shift = lin.PEAK_RTOL * (1 + E) / slope
-    assert z == pytest.approx(lin.optimal_damping_ratio(E).zeta, abs=4 * shift + 1e-14)
-    assert z == pytest.approx(lin.optimal_damping_ratio_closed_form(E), rel=1e-12)
+    shift = linearity.PEAK_RTOL * (1 + E) / slope
+    assert z == pytest.approx(linearity.optimal_damping_ratio(E).zeta, abs=4 * shift + 1e-14)
+    assert z == pytest.approx(linearity.optimal_damping_ratio_closed_form(E), rel=1e-12)
 
 
 def test_symbolic_peak_ratio_matches_numerical_peak():
     import sympy as sm
 
-    from mems_accel.derivation import linearity as derivation
-
-    r_max = sm.lambdify(derivation.zeta, derivation.peak_response_ratio())
+    r_max = sm.lambdify(lin.zeta, lin.peak_response_ratio())
     for zeta in (0.05, 0.3, 0.6):
         gamma = np.linspace(0.0, 2.0, 200001)
-        assert r_max(zeta) == pytest.approx(np.max(lin.response_ratio(gamma, 1.0, zeta)),
-                                            rel=1e-8)
+        assert r_max(zeta) == pytest.approx(
+            np.max(linearity.response_ratio(gamma, 1.0, zeta)), rel=1e-8
+        )
 
 
 def test_analyses_are_reached_from_the_model_module():
-    assert lin.verify is linearity_analysis.verify
-    assert lin.gamma_max_scan is linearity_analysis.gamma_max_scan
+    assert linearity.verify is linearity_analysis.verify
+    assert linearity.gamma_max_scan is linearity_analysis.gamma_max_scan
     with pytest.raises(AttributeError, match="no_such_function"):
-        lin.no_such_function  # noqa: B018
+        linearity.no_such_function  # noqa: B018

@@ -82,14 +82,12 @@ def test_bad_arguments_name_the_argument(call, name):
 
 
 def test_integrator_failure_raises_with_the_case_named(monkeypatch):
-    import mems_accel.single_axis as module
-
     class Failed:
         success, message, y = False, "step size became too small", np.zeros((2, 3))
 
-    monkeypatch.setattr(module, "solve_ivp", lambda *a, **k: Failed())
+    monkeypatch.setattr(single_axis, "solve_ivp", lambda *a, **k: Failed())
     with pytest.raises(RuntimeError, match=r"omega0=2, lam=0\.5, forcing=polynomial\(A=1\)"):
-        module.simulate(omega0=2.0, lam=0.5, forcing=forcing.polynomial(A=1.0), t=T)
+        single_axis.simulate(omega0=2.0, lam=0.5, forcing=forcing.polynomial(A=1.0), t=T)
 
 
 def test_cases_integrated_together_match_the_analytic_solutions():

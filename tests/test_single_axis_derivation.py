@@ -4,7 +4,7 @@ import numpy as np
 import pytest
 import sympy as sm
 
-from mems_accel import single_axis as numeric
+from mems_accel import single_axis
 from mems_accel.derivation import single_axis as sa
 
 
@@ -66,7 +66,7 @@ def test_symbolic_amplitude_matches_numeric_module():
     A = sm.lambdify((sa.omega0, sa.lam, sa.gamma, sa.F), d.amplitude)
     rng = np.random.default_rng(1)
     for w, lam, g, F in rng.uniform(0.1, 10, size=(20, 4)):
-        assert numeric.amplitude(w, lam, g, F) == pytest.approx(A(w, lam, g, F), rel=1e-13)
+        assert single_axis.amplitude(w, lam, g, F) == pytest.approx(A(w, lam, g, F), rel=1e-13)
 
 
 def test_checks_of_the_printed_forms_ran(checks):

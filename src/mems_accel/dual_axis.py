@@ -47,9 +47,9 @@ def numeric():
     """The generated mass matrix, forcing, lengths and energy of the dual-axis equations."""
     if _GENERATED:
         return _GENERATED[0]
-    from mems_accel.derivation import dual_axis as derivation
+    from mems_accel.derivation import dual_axis as da
 
-    return derivation.generate_numeric()
+    return da.generate_numeric()
 
 
 MOTIONS = ("stationary", "revolving", "revolving_spinning")

@@ -21,7 +21,7 @@ from scipy.linalg import eigh
 from scipy.optimize import root
 
 from mems_accel import device, dual_axis
-from mems_accel import single_axis as sa
+from mems_accel import single_axis
 
 N_PRESCRIBED = 9  # f, g, θ and their first and second derivatives
 
@@ -31,9 +31,9 @@ def _stiffness_function():
     """Lambdified Hessian of U at rest, built on first use: ``K(p)`` → shape (3, 3)."""
     import sympy as sm
 
-    from mems_accel.derivation import dual_axis as derivation
+    from mems_accel.derivation import dual_axis as da
 
-    return sm.lambdify([derivation.P], derivation.stiffness_at_rest())
+    return sm.lambdify([da.P], da.stiffness_at_rest())
 
 
 def stiffness_matrix(k=device.K, m=device.M, h=device.H, d=device.D):
@@ -209,4 +209,4 @@ def orbit_amplitude(gamma, k=device.K, m=device.M, c=0.0):
     A/F = γ²/√((ω_t² − γ²)² + (2λγ)²).
     """
     omega_t = device.translational_frequency(k, m)
-    return float(sa.amplitude(omega_t, c / m, gamma, F=1.0))
+    return float(single_axis.amplitude(omega_t, c / m, gamma, F=1.0))

@@ -13,7 +13,7 @@ from itertools import product
 import numpy as np
 from scipy import optimize
 
-from mems_accel import linearity as lin
+from mems_accel import linearity
 
 
 # --- independent check: bracketing root-finder --------------------------------------------
@@ -57,18 +57,18 @@ def gamma_max_scan(omega0, lam, E, *, n=4000, refine_peak=True, xtol=1e-14):
     side : int
         +1 if r − 1 > 0 at the crossing, else −1.
     """
-    omega0, lam, E = (float(v) for v in lin.validate(omega0, lam, E))
+    omega0, lam, E = (float(v) for v in linearity.validate(omega0, lam, E))
 
     def excess(g):
-        return abs(lin.response_ratio(g, omega0, lam) - 1) - E
+        return abs(linearity.response_ratio(g, omega0, lam) - 1) - E
 
     grid = _scan_grid(omega0, lam / omega0, E, n, refine_peak)
-    f = np.abs(lin.response_ratio(grid, omega0, lam) - 1) - E
+    f = np.abs(linearity.response_ratio(grid, omega0, lam) - 1) - E
     if f[0] > 0:
         raise RuntimeError("scan starts outside the linear band; lower the grid's start")
     k = np.argmax(f > 0)  # first sample outside; one exists since r(grid[-1]) ≤ 1 − E
     root = optimize.brentq(excess, grid[k - 1], grid[k], xtol=xtol * omega0, rtol=1e-15)
-    return root, int(np.sign(lin.response_ratio(root, omega0, lam) - 1))
+    return root, int(np.sign(linearity.response_ratio(root, omega0, lam) - 1))
 
 
 def damping_findings(E, zeta=None):
@@ -92,8 +92,8 @@ def damping_findings(E, zeta=None):
         d ln γ_max/d ln ω0 = 1 − slope at fixed λ (the source's §5 "raising ω0 raises γ_max").
     """
     zeta = np.geomspace(1e-3, 1e3, 400) if zeta is None else np.asarray(zeta, dtype=float)
-    opt = lin.optimal_damping_ratio(E)
-    s = lin.log_slope_damping(zeta, E)
+    opt = linearity.optimal_damping_ratio(E)
+    s = linearity.log_slope_damping(zeta, E)
     below, above = s[zeta < opt.zeta], s[zeta >= opt.zeta]
     return {
         "E": float(E),
@@ -135,8 +135,8 @@ def comparison_table(omega0, lam, E):
     """
     rows = []
     for w, l, e in product(omega0, lam, E):
-        exact, side = lin.gamma_max_exact(w, l, e, return_side=True)
-        series, small = lin.gamma_max_series(w, l, e), lin.gamma_max_small_damping(w, e)
+        exact, side = linearity.gamma_max_exact(w, l, e, return_side=True)
+        series, small = linearity.gamma_max_series(w, l, e), linearity.gamma_max_small_damping(w, e)
         rows.append({
             "omega0": float(w), "lam": float(l), "E": float(e), "zeta": l / w,
             "gamma_max_exact": exact,
@@ -144,7 +144,7 @@ def comparison_table(omega0, lam, E):
             "gamma_max_small_damping": small,
             "rel_err_series": _relative_error(series, exact),
             "rel_err_small_damping": _relative_error(small, exact),
-            "side": lin.SIDE_LABELS[side],
+            "side": linearity.SIDE_LABELS[side],
             "series_applicable": bool(w**2 > 2 * l**2),
         })  # fmt: skip
     return rows
@@ -168,14 +168,14 @@ def gamma_max_map(zeta, E):
         ``zeta_opt`` shape(m,) from the closed form.
     """
     zeta, E = np.asarray(zeta, dtype=float), np.asarray(E, dtype=float)
-    g, side = lin.gamma_max_exact(1.0, zeta[None, :], E[:, None], return_side=True)
+    g, side = linearity.gamma_max_exact(1.0, zeta[None, :], E[:, None], return_side=True)
     return {
         "zeta": zeta,
         "E": E,
         "gamma_max_over_omega0": g,
         "side": side,
-        "series_over_omega0": lin.gamma_max_series(1.0, zeta[None, :], E[:, None]),
-        "zeta_opt": lin.optimal_damping_ratio_closed_form(E),
+        "series_over_omega0": linearity.gamma_max_series(1.0, zeta[None, :], E[:, None]),
+        "zeta_opt": linearity.optimal_damping_ratio_closed_form(E),
     }
 
 
@@ -194,14 +194,14 @@ def _series_order_coefficient(zeta):
 def _verify_case(w, l, e, rtol):
     """Failures (strings) for one (ω0, λ, E): exact vs scan, and |r(γ_max) − 1| = E."""
     out = []
-    exact, side = lin.gamma_max_exact(w, l, e, return_side=True)
+    exact, side = linearity.gamma_max_exact(w, l, e, return_side=True)
     scan, scan_side = gamma_max_scan(w, l, e)
     tag = f"omega0={w:g}, lam={l:g}, E={e:g}"
     if not abs(exact - scan) <= rtol * exact:
         out.append(f"{tag}: quadratic root {exact!r} vs scan {scan!r} (rtol {rtol:g})")
     if side != scan_side:
         out.append(f"{tag}: binding side {side:+d} vs scan {scan_side:+d}")
-    residual = abs(lin.response_ratio(exact, w, l) - 1) - e
+    residual = abs(linearity.response_ratio(exact, w, l) - 1) - e
     if not abs(residual) <= rtol * max(e, 1.0):
         out.append(f"{tag}: |r(gamma_max) - 1| - E = {residual:.3g} (rtol {rtol:g})")
     return out
@@ -212,9 +212,9 @@ def _verify_series_limit(zeta, tol=0.02):
 
     E is taken well below r_max − 1, so that the overshoot side binds, as the limit assumes.
     """
-    E_values = min(1e-3, (lin.peak_ratio(zeta) - 1) / 10) * np.logspace(0, -3, 4)
-    err = np.abs(_relative_error(lin.gamma_max_series(1.0, zeta, E_values),
-                                 lin.gamma_max_exact(1.0, zeta, E_values)))  # fmt: skip
+    E_values = min(1e-3, (linearity.peak_ratio(zeta) - 1) / 10) * np.logspace(0, -3, 4)
+    err = np.abs(_relative_error(linearity.gamma_max_series(1.0, zeta, E_values),
+                                 linearity.gamma_max_exact(1.0, zeta, E_values)))  # fmt: skip
     c = abs(_series_order_coefficient(zeta))
     out = []
     if not np.all(np.diff(err) < 0):
@@ -246,7 +246,7 @@ def verify(omega0, lam, E, *, rtol=1e-9, raise_on_failure=True):
     list of str
         Failure messages; empty when all checks pass.
     """
-    from mems_accel.derivation import linearity as derivation
+    from mems_accel.derivation import linearity as lin
 
     failures = []
     for w, l, e in product(omega0, lam, E):
@@ -254,7 +254,7 @@ def verify(omega0, lam, E, *, rtol=1e-9, raise_on_failure=True):
     zetas = {0.0} | {l / w for w, l in product(omega0, lam) if 2 * (l / w) ** 2 < 1}
     for z in sorted(zetas):
         failures += _verify_series_limit(z)
-    failures += [f"symbolic check failed: {k}" for k, ok in derivation.checks().items() if not ok]
+    failures += [f"symbolic check failed: {k}" for k, ok in lin.checks().items() if not ok]
     if failures and raise_on_failure:
         raise AssertionError("linearity verification failed:\n  " + "\n  ".join(failures))
     return failures

@@ -76,11 +76,12 @@ def dual_axis_rhs(runs):
     """Generated against hand-written NumPy right-hand side: per call, and a full solve."""
     from scipy.integrate import solve_ivp
 
-    from mems_accel import dual_axis as da
+    from mems_accel import dual_axis
 
-    p = da.parameters()
+    p = dual_axis.parameters()
     x = np.array([0.05, -0.02, 0.1, 0.3, -0.1, 0.2])
-    rhs = {name: da.make_rhs("revolving", 1.0, backend=name) for name in ("generated", "numpy")}
+    rhs = {name: dual_axis.make_rhs("revolving", 1.0, backend=name)
+           for name in ("generated", "numpy")}
     per_call = {}
     for name, f in rhs.items():
         samples = []

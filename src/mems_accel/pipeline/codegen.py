@@ -65,10 +65,10 @@ class StaleCache(RuntimeError):
 
 def save_dual_axis(path):
     """Save the generated dual-axis functions' source to `path`."""
-    from mems_accel.derivation import dual_axis as derivation
+    from mems_accel.derivation import dual_axis as da
 
-    num = derivation.generate_numeric()
-    functions = {name: (getattr(num, name), ns) for name, ns in derivation.NUMERIC_NAMESPACES.items()}
+    num = da.generate_numeric()
+    functions = {name: (getattr(num, name), ns) for name, ns in da.NUMERIC_NAMESPACES.items()}
     save(path, source_key(DUAL_AXIS_DERIVATION), functions)
 
 
