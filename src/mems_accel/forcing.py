@@ -47,10 +47,6 @@ class Forcing:
         """f̈(t) [m/s²]: the base acceleration that drives eq (7)."""
         return self._eval(2, time)
 
-    def derivative_exprs(self):
-        """(f, ḟ, f̈) as SymPy expressions, for the report."""
-        return tuple(sm.simplify(self.expr.diff(t, n)) for n in range(3))
-
 
 def sinusoidal(F, gamma):
     """f₁(t) = F sin(γt): amplitude `F` [m], angular frequency `gamma` [rad/s]."""
