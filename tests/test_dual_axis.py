@@ -128,10 +128,10 @@ def test_lengths_match_generated_lengths(stationary_run):
 
 
 def test_energy_conserved_with_stationary_packaging(stationary_run):
-    E = dual_axis.energy(stationary_run)
-    assert np.max(np.abs(E - E[0])) / E[0] <= 1e-9
+    energy = dual_axis.energy(stationary_run)
+    assert np.max(np.abs(energy - energy[0])) / energy[0] <= 1e-9
     run, num = stationary_run, da.generate_numeric()
-    np.testing.assert_allclose(E, num.energy(run.q, run.qdot, run.p.tolist()), rtol=1e-12)
+    np.testing.assert_allclose(energy, num.energy(run.q, run.qdot, run.p.tolist()), rtol=1e-12)
 
 
 def test_energy_refuses_moving_packaging():
@@ -142,9 +142,9 @@ def test_energy_refuses_moving_packaging():
 
 def test_damped_energy_decays_monotonically():
     run = dual_axis.simulate("stationary", T8, q0=(0.1, -0.05, 0.2), c=0.5, **SOURCE_DEVICE)
-    E = dual_axis.energy(run)
-    assert np.all(np.diff(E) <= 1e-12 * E[0])
-    assert E[-1] < 0.1 * E[0]
+    energy = dual_axis.energy(run)
+    assert np.all(np.diff(energy) <= 1e-12 * energy[0])
+    assert energy[-1] < 0.1 * energy[0]
 
 
 def test_tolerance_halving_changes_states_by_at_most_1e_8():

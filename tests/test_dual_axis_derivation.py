@@ -17,7 +17,7 @@ def _at_rest(expr):
 
     h is written √2 (d + ℓ0) with ℓ0 > 0 so that SymPy knows the rest length is positive.
     """
-    zero = dict.fromkeys(da.Q + da.U_ + da.UDOT + da.R, 0)
+    zero = dict.fromkeys(da.Q + da.QDOT + da.UDOT + da.R, 0)
     return da.to_plain(expr).xreplace(zero).subs(da.h, sm.sqrt(2) * (da.d + REST_LENGTH))
 
 
@@ -101,13 +101,14 @@ def test_lagrange_matches_newton_euler_on_random_states():
 
 
 def test_dissipation_is_quadratic_in_length_rates():
-    # F = Σ c/2 ℓ̇_j²: for the stationary packaging and q = 0, moving only q̇1 = v gives
+    # 𝓕 = Σ c/2 ℓ̇_j²: for the stationary packaging and q = 0, moving only q̇1 = v gives
     # ℓ̇_j = ∂ℓ_j/∂q1 v = ∓v/√2 for every spring (each diagonal at 45°),
-    # so F = 4 · c/2 · v²/2 = c v².
+    # so 𝓕 = 4 · c/2 · v²/2 = c v².
     v = sm.Symbol("v")
-    state = {**dict.fromkeys(da.Q + da.R + da.UDOT, 0), da.U_[0]: v, da.U_[1]: 0, da.U_[2]: 0}
-    F = da.to_plain(da.derive().F).xreplace(state).subs(da.h, sm.sqrt(2) * (da.d + REST_LENGTH))
-    assert sm.simplify(F - da.c * v**2) == 0
+    state = {**dict.fromkeys(da.Q + da.R + da.UDOT, 0), da.QDOT[0]: v, da.QDOT[1]: 0, da.QDOT[2]: 0}
+    rayleigh = da.to_plain(da.derive().Rayleigh).xreplace(state)
+    rayleigh = rayleigh.subs(da.h, sm.sqrt(2) * (da.d + REST_LENGTH))
+    assert sm.simplify(rayleigh - da.c * v**2) == 0
 
 
 def test_square_inertia_by_integration():

@@ -41,7 +41,7 @@ INERTIA = m * d**2 / 3  # I_zz of the proof mass about its centre (source eq. 12
 # Plain symbols that replace the dynamic ones, for code generation and for printing: sympy.latex
 # renders "qdot1" as \dot{q}_{1}, "thetaddot" as \ddot{\theta}, and so on.
 Q = sm.symbols("q1:4")
-U_ = sm.symbols("qdot1:4")
+QDOT = sm.symbols("qdot1:4")  # plain symbols for the speeds u = q̇
 UDOT = sm.symbols("qddot1:4")
 R = sm.symbols("f g theta fdot gdot thetadot fddot gddot thetaddot")  # prescribed kinematics r
 P = (*k, m, h, d, c)  # parameter vector p
@@ -55,7 +55,7 @@ def _plain_map():
         mapping[fn.diff(t, 2)] = R[6 + i]
         mapping[fn.diff(t)] = R[3 + i]
         mapping[fn] = R[i]
-    for qi, ui, ai, s0, s1, s2 in zip(q, u, udot, Q, U_, UDOT):
+    for qi, ui, ai, s0, s1, s2 in zip(q, u, udot, Q, QDOT, UDOT):
         mapping.update({ai: s2, ui: s1, qi: s0})
     return mapping
 
@@ -135,17 +135,18 @@ def kinetic_energy():
 
 
 def rayleigh_dissipation(ell):
-    """F = Σ c/2 ℓ̇_j² (the source report's eq 21 has ℓ_j², which dissipates nothing)."""
+    """𝓕 = Σ c/2 ℓ̇_j² (the source report's eq 21 has ℓ_j², which dissipates nothing)."""
     return sum(c * lj.diff(t) ** 2 for lj in ell) / 2
 
 
-def euler_lagrange(T, U, F):
-    """Residuals d/dt ∂L/∂q̇_i − ∂L/∂q_i + ∂F/∂q̇_i (source eq. 22 with partials), shape (3, 1).
+def euler_lagrange(T, U, Rayleigh):
+    """Residuals d/dt ∂L/∂q̇_i − ∂L/∂q_i + ∂𝓕/∂q̇_i (source eq. 22 with partials), shape (3, 1).
 
     U depends on q only and T on q̇ only (q enters T nowhere), so ∂L/∂q̇ = ∂T/∂q̇ and
     ∂L/∂q = −∂U/∂q; splitting L this way saves differentiating the square roots twice.
     """
-    return sm.Matrix([T.diff(ui).diff(t) - (T - U).diff(qi) + F.diff(ui) for qi, ui in zip(q, u)])
+    return sm.Matrix([T.diff(ui).diff(t) - (T - U).diff(qi) + Rayleigh.diff(ui)
+                      for qi, ui in zip(q, u)])
 
 
 @dataclass(frozen=True)
@@ -163,7 +164,7 @@ class DualAxisDerivation:
     U: sm.Expr
     T: sm.Expr
     L: sm.Expr
-    F: sm.Expr  # Rayleigh dissipation function
+    Rayleigh: sm.Expr  # Rayleigh dissipation function 𝓕
     equations: sm.ImmutableMatrix  # shape (3, 1)
     mass_matrix: sm.ImmutableMatrix  # shape (3, 3)
     forcing: sm.ImmutableMatrix  # shape (3, 1)
@@ -181,8 +182,8 @@ def derive():
     ell = spring_lengths(alpha, beta)
     U = potential_energy(ell)
     T = kinetic_energy()
-    F = rayleigh_dissipation(ell)
-    eqs = euler_lagrange(T, U, F)
+    Rayleigh = rayleigh_dissipation(ell)
+    eqs = euler_lagrange(T, U, Rayleigh)
     # The equations are linear in the accelerations: M is their Jacobian, the forcing the rest.
     mass = eqs.jacobian(udot)
     forcing = -eqs.xreplace(dict.fromkeys(udot, 0))
@@ -194,7 +195,7 @@ def derive():
         U=U,
         T=T,
         L=T - U,
-        F=F,
+        Rayleigh=Rayleigh,
         equations=sm.ImmutableMatrix(eqs),
         mass_matrix=sm.ImmutableMatrix(mass),
         forcing=sm.ImmutableMatrix(forcing),
@@ -267,7 +268,7 @@ def check_newton_euler(n_states=20, seed=0):
     float
         max over states of ‖EL − NE‖∞ / ‖NE‖∞.
     """
-    args = [Q, U_, UDOT, R, P]
+    args = [Q, QDOT, UDOT, R, P]
     el = sm.lambdify(args, to_plain(derive().equations), cse=True)
     ne = sm.lambdify(args, to_plain(newton_euler()), cse=True)
     rng = np.random.default_rng(seed)
@@ -320,9 +321,9 @@ def generate_numeric():
     ell = [to_plain(lj) for lj in der.ell]
     return NumericModel(
         mass_matrix=sm.lambdify([Q, P], to_plain(der.mass_matrix), cse=True),
-        forcing=sm.lambdify([Q, U_, R, P], list(to_plain(der.forcing)), cse=True, modules="math"),
+        forcing=sm.lambdify([Q, QDOT, R, P], list(to_plain(der.forcing)), cse=True, modules="math"),
         lengths=sm.lambdify([Q, R, P], ell, cse=True),
-        energy=sm.lambdify([Q, U_, P], to_plain(der.T + der.U).xreplace(at_rest), cse=True),
+        energy=sm.lambdify([Q, QDOT, P], to_plain(der.T + der.U).xreplace(at_rest), cse=True),
     )
 
 

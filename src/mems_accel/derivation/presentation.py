@@ -41,7 +41,8 @@ def _single_energies(d):
         "potential": presented(sm.Symbol("U"), mul(HALF, k, sq(Q)), sa.dotted(d.U)),
         "lagrangian": presented(sm.Symbol(r"\mathcal{L}"), add(T, neg(mul(HALF, k, sq(Q)))),
                                 sa.dotted(d.L)),
-        "dissipation": presented(sm.Symbol(r"\mathcal{F}"), mul(HALF, c, sq(QD)), sa.dotted(d.R)),
+        "dissipation": presented(sm.Symbol(r"\mathcal{F}"), mul(HALF, c, sq(QD)),
+                                 sa.dotted(d.Rayleigh)),
     }
 
 
@@ -161,7 +162,7 @@ def _dual_geometry():
 
 def _dual_energies(d_):
     f, g, theta, fd, gd, thd = da.R[:6]
-    u1, u2, u3 = da.U_
+    u1, u2, u3 = da.QDOT
     m, d, h, c = da.m, da.d, da.h, da.c
     inertia = over(mul(m, sq(d)), 3)
     T = add(mul(HALF, m, sm.UnevaluatedExpr(add(sq(add(fd, u1)), sq(add(gd, u2))))),
@@ -196,13 +197,13 @@ def _dual_motion(d_):
     a1, a2, a3 = da.UDOT
     theta, thd = da.R[2], da.R[5]
     U_f = sm.Function("U")(*da.Q, theta)
-    F_f = sm.Function(r"\mathcal{F}")(*da.Q, *da.U_, theta, thd)
+    F_f = sm.Function(r"\mathcal{F}")(*da.Q, *da.QDOT, theta, thd)
     dynamic_U = sm.Function("U")(*da.q, da.theta)
     dynamic_F = sm.Function(r"\mathcal{F}")(*da.q, *da.u, da.theta, da.theta.diff(da.t))
     residuals = da.to_plain(da.euler_lagrange(d_.T, dynamic_U, dynamic_F))
     inertial = [mul(m, add(fdd, a1)), mul(m, add(gdd, a2)), mul(over(mul(m, sq(d)), 3), add(thdd, a3))]
     eqs = {}
-    for i, (qi, ui) in enumerate(zip(da.Q, da.U_)):
+    for i, (qi, ui) in enumerate(zip(da.Q, da.QDOT)):
         lhs = add(inertial[i], sm.Derivative(U_f, qi), sm.Derivative(F_f, ui))
         eqs[f"eom_{i + 1}"] = equation(lhs, 0, residuals[i])
     return eqs

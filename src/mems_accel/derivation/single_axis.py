@@ -38,7 +38,7 @@ class SingleAxis:
     T: sm.Expr  # kinetic energy of the proof mass
     U: sm.Expr  # spring energy
     L: sm.Expr  # Lagrangian T − U
-    R: sm.Expr  # Rayleigh dissipation function
+    Rayleigh: sm.Expr  # Rayleigh dissipation function
     eom: sm.Expr  # Euler–Lagrange residual, = 0 on solutions, in k and c
     eom_normal: sm.Expr  # q̈ + 2λq̇ + ω₀²q + f̈, = 0 on solutions
     forcing: sm.Expr  # −f̈ for f₁ = F sin γt
@@ -53,10 +53,13 @@ class SingleAxis:
     resonance: sm.Expr  # γ₃ of eq (37)
 
 
-def euler_lagrange(L, R, coord):
-    """d/dt ∂L/∂q̇ − ∂L/∂q + ∂R/∂q̇, the residual of eq (1) for one coordinate."""
+def euler_lagrange(L, Rayleigh, coord):
+    """d/dt ∂L/∂q̇ − ∂L/∂q + ∂𝓕/∂q̇, the residual of eq (1) for one coordinate.
+
+    𝓕 is the Rayleigh dissipation function `Rayleigh`.
+    """
     speed = coord.diff(t)
-    return L.diff(speed).diff(t) - L.diff(coord) + R.diff(speed)
+    return L.diff(speed).diff(t) - L.diff(coord) + Rayleigh.diff(speed)
 
 
 SPRING_LENGTH = q + h / 2  # source report §2.2: from the packaging's left wall to the proof mass
@@ -66,8 +69,8 @@ SPRING_REST_LENGTH = h / 2
 def _energies():
     T = m / 2 * (f + q).diff(t) ** 2
     U = k / 2 * (SPRING_LENGTH - SPRING_REST_LENGTH) ** 2
-    R = c / 2 * qd**2
-    return T, U, R
+    Rayleigh = c / 2 * qd**2
+    return T, U, Rayleigh
 
 
 def _steady_state():
@@ -117,9 +120,9 @@ def _constants(q_h):
 @lru_cache(maxsize=None)
 def derive():
     """Derive the single-axis model once per process and return a :class:`SingleAxis`."""
-    T, U, R = _energies()
+    T, U, Rayleigh = _energies()
     L = T - U
-    eom = euler_lagrange(L, R, q)
+    eom = euler_lagrange(L, Rayleigh, q)
     eom_normal = sm.expand(eom.subs(TO_OMEGA_LAMBDA) / m)
     forcing = -(F * sm.sin(gamma * t)).diff(t, 2)
     Z, amplitude, op, q_p = _steady_state()
@@ -127,7 +130,7 @@ def derive():
     constants = {regime: _constants(expr) for regime, expr in q_h.items()}
     dA, points, gamma3 = _stationary_points(amplitude)
     return SingleAxis(
-        T=T, U=U, L=L, R=R, eom=eom, eom_normal=eom_normal, forcing=forcing,
+        T=T, U=U, L=L, Rayleigh=Rayleigh, eom=eom, eom_normal=eom_normal, forcing=forcing,
         Z=Z, amplitude=amplitude, phase_arg=op, q_p=q_p,
         q_h=q_h, constants=constants, dA_dgamma=dA,
         stationary_points=points, resonance=gamma3,
@@ -220,7 +223,7 @@ def checks():
     d, printed = derive(), source_forms()
     A_, op = d.amplitude, d.phase_arg
     cos_phi, sin_phi = sm.re(op) / sm.Abs(op), sm.im(op) / sm.Abs(op)
-    source_eom = euler_lagrange(printed["T_eq3"] - d.U, d.R, q)
+    source_eom = euler_lagrange(printed["T_eq3"] - d.U, d.Rayleigh, q)
     rows = [
         _check("eom", "eq (6)-(7): Euler-Lagrange with dissipation",
                d.eom_normal - printed["eom_eq6"]),
