@@ -137,10 +137,13 @@ def test_comparison_table():
         assert row["series_applicable"] == (not np.isnan(row["gamma_max_series"]))
         assert row["series_applicable"] == (row["omega0"] ** 2 > 2 * row["lam"] ** 2)
         assert row["side"] in ("+E", "-E")
-        exact = row["gamma_max_exact"]
-        assert row["rel_err_small_damping"] == pytest.approx(
-            row["gamma_max_small_damping"] / exact - 1
-        )
+    # Undamped, by hand: γ_max = ω0 √(1 − 1/(1 + E)) and both approximations are ω0 √E.
+    (row,) = linearity_analysis.comparison_table([2.0], [0.0], [0.04])
+    exact, approx = 2.0 * np.sqrt(1 - 1 / 1.04), 0.4
+    assert row["gamma_max_exact"] == pytest.approx(exact, rel=RTOL)
+    assert row["side"] == "+E" and row["zeta"] == 0.0
+    for key in ("rel_err_series", "rel_err_small_damping"):
+        assert row[key] == pytest.approx((approx - exact) / exact, rel=1e-10)
     m = linearity_analysis.gamma_max_map(np.linspace(0, 2, 7), [0.01, 0.1])
     assert m["gamma_max_over_omega0"].shape == m["side"].shape == (2, 7)
     assert m["zeta_opt"].shape == (2,)
