@@ -4,7 +4,7 @@ import numpy as np
 import pytest
 import sympy as sm
 
-from mems_accel import single_axis as numeric
+from mems_accel import single_axis
 from mems_accel.derivation import single_axis as sa
 
 
@@ -31,8 +31,8 @@ def test_steady_state_solves_the_driven_equation():
 
 
 def test_printed_underdamped_solution_is_wrong_and_corrected_one_is_right():
-    d, seed = sa.derive(), sa.seed_forms()
-    assert sm.simplify(sa.operator(seed["q_h_eq25"])) != 0
+    d, printed = sa.derive(), sa.source_forms()
+    assert sm.simplify(sa.operator(printed["q_h_eq25"])) != 0
     assert sm.simplify(sa.operator(d.q_h["underdamped"])) == 0
 
 
@@ -66,7 +66,7 @@ def test_symbolic_amplitude_matches_numeric_module():
     A = sm.lambdify((sa.omega0, sa.lam, sa.gamma, sa.F), d.amplitude)
     rng = np.random.default_rng(1)
     for w, lam, g, F in rng.uniform(0.1, 10, size=(20, 4)):
-        assert numeric.amplitude(w, lam, g, F) == pytest.approx(A(w, lam, g, F), rel=1e-13)
+        assert single_axis.amplitude(w, lam, g, F) == pytest.approx(A(w, lam, g, F), rel=1e-13)
 
 
 def test_checks_of_the_printed_forms_ran(checks):

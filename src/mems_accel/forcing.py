@@ -13,8 +13,8 @@ from mems_accel._validate import positive
 
 from mems_accel.derivation.single_axis import A_f, F_f, gamma_f, t
 
-SINUSOIDAL = F_f * sm.sin(gamma_f * t)  # f₁, seed §2.2.1
-POLYNOMIAL = A_f * t**4 / (t**4 + 1)  # f₂, seed eq (8)
+SINUSOIDAL = F_f * sm.sin(gamma_f * t)  # f₁, source report §2.2.1
+POLYNOMIAL = A_f * t**4 / (t**4 + 1)  # f₂, source eq. (8)
 
 
 @dataclass(frozen=True)
@@ -47,10 +47,6 @@ class Forcing:
         """f̈(t) [m/s²]: the base acceleration that drives eq (7)."""
         return self._eval(2, time)
 
-    def derivative_exprs(self):
-        """(f, ḟ, f̈) as SymPy expressions, for the report."""
-        return tuple(sm.simplify(self.expr.diff(t, n)) for n in range(3))
-
 
 def sinusoidal(F, gamma):
     """f₁(t) = F sin(γt): amplitude `F` [m], angular frequency `gamma` [rad/s]."""
@@ -59,5 +55,5 @@ def sinusoidal(F, gamma):
 
 
 def polynomial(A):
-    """f₂(t) = A t⁴/(t⁴ + 1): a start from rest that settles at `A` [m] (seed eq 8)."""
+    """f₂(t) = A t⁴/(t⁴ + 1): a start from rest that settles at `A` [m] (source eq. 8)."""
     return Forcing(f"polynomial(A={A:g})", POLYNOMIAL.subs(A_f, positive("A", A)))
