@@ -20,7 +20,7 @@ import math
 import numpy as np
 
 from mems_accel import device, dual_axis
-from mems_accel import dual_axis_analysis as analysis
+from mems_accel import dual_axis_analysis
 from mems_accel.figures import plotting, style
 from mems_accel.pipeline import codegen
 from mems_accel.pipeline.results import fixed, sci, write_json
@@ -44,7 +44,7 @@ omega_t = device.translational_frequency(p["k"], p["m"])
 c_check = 0.5  # N s/m
 p_check = device.parameters(k=[p["k"], 1.3 * p["k"], 0.8 * p["k"], 1.1 * p["k"]], m=p["m"],
                             h=p["h"], d=p["d"], c=c_check)
-state_jac, drive_jac = analysis.linear_jacobians(p_check)
+state_jac, drive_jac = dual_axis_analysis.linear_jacobians(p_check)
 turn_coupling = float(np.max(np.abs(drive_jac[:2, [2, 5, 8]])))
 shift_coupling = float(np.max(np.abs(drive_jac[:2, [6, 7]])))
 rot_damping = float(abs(state_jac[2, 5]))
@@ -75,7 +75,7 @@ turning = {g: dual_axis.simulate("revolving_spinning", t, gamma=g, **model, **to
            for g in rs["gammas"]}
 slow, fast = min(turning), max(turning)
 straight = dual_axis.simulate("revolving", t, gamma=slow, **model, **tol)
-reading = {g: analysis.packaging_readout(r) for g, r in turning.items()}
+reading = {g: dual_axis_analysis.packaging_readout(r) for g, r in turning.items()}
 scale = float(np.max(np.hypot(*straight.q[:2])))
 inertial_change = float(np.max(np.hypot(*(turning[slow].q[:2] - straight.q[:2])))) / scale
 readout_change = float(np.max(np.hypot(*(reading[slow] - turning[slow].q[:2])))) / scale
@@ -132,17 +132,17 @@ numbers.update({
 nl = p["nonlinearity"]
 direction = math.radians(nl["direction"])
 amplitudes = np.array(nl["amplitudes"])
-departure = np.array([analysis.path_departure(a, direction, nl["t_end"], p["n_t"], **model,
+departure = np.array([dual_axis_analysis.path_departure(a, direction, nl["t_end"], p["n_t"], **model,
                                               rtol=p["rtol"]) for a in amplitudes])
 small = amplitudes <= nl["fit_max"]
-exponent, prefactor = analysis.power_law(amplitudes[small], departure[small])
+exponent, prefactor = dual_axis_analysis.power_law(amplitudes[small], departure[small])
 print(f"departure ≈ {prefactor:.3g} a^{exponent:.4f}")
 assert abs(exponent - 2) <= nl["exponent_tolerance"], exponent
 st = p["stationary"]
 released = [float(np.hypot(*q0[:2])) for q0 in st["q0"]]
 runs = [dual_axis.simulate("stationary", np.linspace(0.0, st["t_end"], p["n_t"]), q0=q0,
                            **model, **tol) for q0 in st["q0"]]
-release_departure = max(analysis.line_departure(r.q[:2]) for r in runs)
+release_departure = max(dual_axis_analysis.line_departure(r.q[:2]) for r in runs)
 a_percent = math.sqrt(0.01 / prefactor)  # where the fitted law reaches a 1 % departure
 
 fig, ax = style.figure(figsize=(4.6, 3.4))
@@ -180,11 +180,11 @@ numbers.update({
 ca = p["cross_axis"]
 mismatch = np.array(ca["mismatch"])
 springs = [[p["k"], p["k"] * (1 + e), p["k"], p["k"] * (1 + e)] for e in mismatch]
-linear = np.array([analysis.cross_axis_sensitivity(k, p["m"], p["h"], p["d"])[1]
+linear = np.array([dual_axis_analysis.cross_axis_sensitivity(k, p["m"], p["h"], p["d"])[1]
                    for k in springs])
 static = []
 for k in springs:
-    q, _ = analysis.static_deflection([ca["acceleration"], 0.0], k, p["m"], p["h"], p["d"])
+    q, _ = dual_axis_analysis.static_deflection([ca["acceleration"], 0.0], k, p["m"], p["h"], p["d"])
     static.append(abs(q[1] / q[0]))
 static = np.array(static)
 closed = mismatch / (2 + mismatch)
@@ -222,13 +222,13 @@ numbers.update({
 # $A/F = \gamma^2/|\omega_t^2 - \gamma^2|$, is several times the room inside the packaging.
 
 # %%
-kappa3 = analysis.rotational_cubic_stiffness(p["k"], p["h"], p["d"])
+kappa3 = dual_axis_analysis.rotational_cubic_stiffness(p["k"], p["h"], p["d"])
 q3 = 0.01
 torque = -dual_axis.numpy_rhs(0.0, [0, 0, q3, 0, 0, 0], device.parameters(**model))[5]
 kappa3_numeric = torque * device.inertia(p["m"], p["d"]) / q3**3
 assert abs(kappa3_numeric / kappa3 - 1) < 10 * q3**2, (kappa3, kappa3_numeric)
-K = analysis.stiffness_matrix(**model)
-orbit = analysis.orbit_amplitude(fast, p["k"], p["m"], 0.0)
+K = dual_axis_analysis.stiffness_matrix(**model)
+orbit = dual_axis_analysis.orbit_amplitude(fast, p["k"], p["m"], 0.0)
 room = device.rest_length(p["h"], p["d"])
 numbers.update({
     "rot_stiffness": f"${sci(abs(K[2, 2]))}$" if abs(K[2, 2]) > 0 else "0",

@@ -71,7 +71,7 @@ write_json(outputs["numbers"], {
     "omega_translation": fixed(omega[-1], 3),
     "omega_translation_hz": fixed(omega[-1] / (2 * np.pi), 3),
     "omega_rotation": fixed(abs(omega[0]), 3),
-    "seed_omega0": fixed(np.sqrt(k_mean / p["m"]), 3),  # the source report's √(k/m)
+    "source_omega0": fixed(np.sqrt(k_mean / p["m"]), 3),  # the source report's √(k/m)
     "k": f"{k_mean:g}", "m": f"{p['m']:g}", "h": f"{p['h']:g}", "d": f"{p['d']:g}",
     "rest_length": fixed(p["h"] / np.sqrt(2) - p["d"], 4),
 })

@@ -19,7 +19,7 @@ import numpy as np
 import sympy as sm
 
 from mems_accel import linearity, single_axis
-from mems_accel.derivation import linearity as derivation
+from mems_accel.derivation import linearity as lin
 from mems_accel.figures import style
 from mems_accel.derivation import presentation
 from mems_accel.pipeline.results import fixed, write_json
@@ -58,7 +58,9 @@ style.savefig(fig, outputs["bode"])
 tol, E = p["tol"], p["E"]
 zetas = np.geomspace(p["zeta_settle_min"], p["zeta_settle_max"], p["n_zeta"])
 w_ts = np.array([single_axis.settling_time(1.0, z, tol) for z in zetas])
-z_fast, w_ts_min = single_axis.fastest_settling(tol)
+# The fastest settling lies where the first overshoot just touches the band, near ζ = 0.8 for
+# bands of a few per cent: a scan around it finds it as well as one over the whole figure.
+z_fast, w_ts_min = single_axis.fastest_settling(tol, zeta_range=(0.3, 1.5), n=200)
 z_opt = linearity.optimal_damping_ratio(E).zeta
 w_ts_opt = single_axis.settling_time(1.0, z_opt, tol)
 # "More damping shortens recovery" holds (in trend, through jumps) only up to z_fast: no grid
@@ -87,15 +89,15 @@ style.savefig(fig, outputs["settling_time"])
 # ## $\zeta_{opt}$ in closed form, from SymPy
 
 # %%
-checks = derivation.zeta_opt_checks()
+checks = lin.zeta_opt_checks()
 assert all(checks.values()), checks
-z_sym = float(derivation.zeta_opt().subs(derivation.E, sm.Float(E, 30)))
+z_sym = float(lin.zeta_opt().subs(lin.E, sm.Float(E, 30)))
 assert abs(z_sym - linearity.optimal_damping_ratio_closed_form(E)) < 1e-12
-gam, w0, lam = derivation.gamma, derivation.omega0, derivation.lam
+gam, w0, lam = lin.gamma, lin.omega0, lin.lam
 H_sym = -1 / (w0**2 - gam**2 + 2 * sm.I * lam * gam)
 tau_sym = sm.simplify(sm.diff(sm.atan(2 * lam * gam / (w0**2 - gam**2)), gam))
-equations = {**derivation.zeta_opt_latex(),
-             **presentation.frequency_response(H_sym, tau_sym, derivation.zeta_opt())}
+equations = {**lin.zeta_opt_latex(),
+             **presentation.frequency_response(H_sym, tau_sym, lin.zeta_opt())}
 for eq in equations.values():
     print(eq)
 

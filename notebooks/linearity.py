@@ -7,7 +7,7 @@
 # $\gamma$, keeps the $\gamma^2$ term, and obtains a bound $\gamma_{max}$.  Here the series is
 # rederived, the exact first crossing of $|r - 1| = E$ is computed from the full amplitude
 # (two quadratics in $\gamma^2$, cross-checked by an independent bracketing root-finder), and
-# the two are compared.  The seed's claims about damping are tested against the exact result.
+# the two are compared.  The source report's claims about damping are tested against the exact result.
 
 # %% tags=["parameters"]
 # Defaults for working by hand; under the workflow an injected cell takes this one's place.
@@ -25,20 +25,20 @@ from matplotlib.lines import Line2D
 from mems_accel.derivation import presentation
 from mems_accel import linearity
 from mems_accel.figures import plotting, style
-from mems_accel.derivation import linearity as derivation
+from mems_accel.derivation import linearity as lin
 from mems_accel.pipeline.results import fixed, sci, write_json
 from mems_accel.pipeline.tables import Column, decimals, markdown_table, percent, significant, text
 
 sa, p = params["single_axis"], params["linearity"]
-seed_omega0 = [float(np.sqrt(k / sa["m"])) for k in sa["k"]]  # ω₀ = √(k/m) [rad/s]
-seed_lam = sa["lam"]
+source_omega0 = [float(np.sqrt(k / sa["m"])) for k in sa["k"]]  # ω₀ = √(k/m) [rad/s]
+source_lam = sa["lam"]
 
 # %% [markdown]
 # ## The series, symbolically
 
 # %%
 equations = presentation.linearity()
-symbolic = derivation.checks()
+symbolic = lin.checks()
 for name, ok in symbolic.items():
     print(f"{'ok  ' if ok else 'FAIL'} {name}")
 assert all(symbolic.values()), "symbolic linearity checks failed"
@@ -49,7 +49,7 @@ assert all(symbolic.values()), "symbolic linearity checks failed"
 # differs from $E$, or if the series bound does not converge to the exact one as $E\to 0$.
 
 # %%
-grids = {"seed": (seed_omega0, seed_lam), "wide": (p["omega0_wide"], p["lam_wide"])}
+grids = {"source": (source_omega0, source_lam), "wide": (p["omega0_wide"], p["lam_wide"])}
 for name, (w, lam) in grids.items():
     linearity.verify(w, lam, p["E"], rtol=p["rtol"])
 # The source report's pairs may also lie in the wider grid: count each (ω₀, λ, E) once, and
@@ -61,10 +61,10 @@ n_distinct = len({(round(lam / w, 12), E) for w, lam, E in cases})
 print(f"{n_verified} distinct cases ({n_distinct} distinct (zeta, E)) verified to rtol = {p['rtol']:g}")
 
 # %% [markdown]
-# ## The seed's nine cases
+# ## The source report's nine cases
 
 # %%
-rows = linearity.comparison_table(seed_omega0, seed_lam, p["E"])
+rows = linearity.comparison_table(source_omega0, source_lam, p["E"])
 wide = linearity.comparison_table(p["omega0_wide"], p["lam_wide"], p["E"])
 with open(outputs["comparison"], "w", newline="") as fh:
     writer = csv.DictWriter(fh, fieldnames=list(rows[0]))
@@ -156,7 +156,7 @@ opt_table = markdown_table(
 print(opt_table)
 
 # %% [markdown]
-# ## The seed's claims about damping
+# ## The source report's claims about damping
 
 # %%
 E_mid = p["E"][len(p["E"]) // 2]
@@ -166,17 +166,17 @@ for key, value in findings.items():
 
 # %%
 series_errors = [abs(r["rel_err_series"]) for r in rows if r["series_applicable"]]
-# The seed's stiffest case at the middle tolerance: how the exact γ_max moves with λ.
-stiff = [r for r in rows if r["omega0"] == max(seed_omega0) and r["E"] == E_mid]
+# The source report's stiffest case at the middle tolerance: how the exact γ_max moves with λ.
+stiff = [r for r in rows if r["omega0"] == max(source_omega0) and r["E"] == E_mid]
 trend = ", ".join(f"{r['gamma_max_exact']:.3g}" for r in stiff)
 trend_lams = ", ".join(f"{r['lam']:g}" for r in stiff)
 no_series = sorted({(r["omega0"], r["lam"]) for r in rows if not r["series_applicable"]})
 write_json(outputs["equations"], equations)
-write_json(outputs["tables"], {"seed_cases": source_table, "optimal_damping": opt_table})
+write_json(outputs["tables"], {"source_cases": source_table, "optimal_damping": opt_table})
 write_json(outputs["numbers"], {
     "n_verified": str(n_verified),
     "n_distinct_zeta_E": str(n_distinct),
-    "trend_omega0": f"{max(seed_omega0):g}", "trend": trend, "trend_lams": trend_lams,
+    "trend_omega0": f"{max(source_omega0):g}", "trend": trend, "trend_lams": trend_lams,
     "rtol": f"${sci(p['rtol'], 1)}$",
     "E_list": ", ".join(f"{E:g}" for E in p["E"]),
     "E_mid": f"{E_mid:g}",

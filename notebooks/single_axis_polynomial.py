@@ -2,7 +2,7 @@
 # # Single-axis accelerometer under polynomial packaging motion
 #
 # The packaging starts from rest and moves towards $x = A$ along
-# $f_2 = A t^4/(t^4+1)$ (seed eq. 8), a model of a car that speeds up and slows down.  Its
+# $f_2 = A t^4/(t^4+1)$ (source eq. 8), a model of a car that speeds up and slows down.  Its
 # velocity and acceleration are differentiated symbolically.  Eq. (7) is integrated
 # numerically from rest and checked against an independent solution: the Duhamel
 # (convolution) integral of the impulse response with $-\ddot f_2$, evaluated by quadrature.
@@ -31,7 +31,7 @@ t = np.linspace(0.0, p["t_end_over_pi"] * np.pi, p["n_t"])
 f2 = forcing.polynomial(A=p["A"])
 
 # %% [markdown]
-# ## The motion and its derivatives (seed figure 3)
+# ## The motion and its derivatives (source figure 3)
 
 # %%
 names = (r"f_2", r"\dot f_2", r"\ddot f_2")
@@ -82,7 +82,7 @@ print(f"largest |solve_ivp - Duhamel| over {len(errors)} cases: {max_error:.2e}"
 assert max_error <= p["error_target"], f"numerical and Duhamel solutions differ by {max_error:.2e}"
 
 # %% [markdown]
-# ## Phase portraits (seed figure 8)
+# ## Phase portraits (source figure 8)
 
 # %%
 fig, axes = plotting.grid(omega0s, lams)
