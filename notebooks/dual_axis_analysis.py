@@ -19,8 +19,7 @@ import math
 
 import numpy as np
 
-from mems_accel import device, dual_axis
-from mems_accel import dual_axis_analysis
+from mems_accel import device, dual_axis, dual_axis_analysis
 from mems_accel.figures import plotting, style
 from mems_accel.pipeline import codegen
 from mems_accel.pipeline.results import fixed, sci, write_json
@@ -42,8 +41,9 @@ omega_t = device.translational_frequency(p["k"], p["m"])
 
 # %%
 c_check = 0.5  # N s/m
-p_check = device.parameters(k=[p["k"], 1.3 * p["k"], 0.8 * p["k"], 1.1 * p["k"]], m=p["m"],
-                            h=p["h"], d=p["d"], c=c_check)
+p_check = device.parameters(
+    k=[p["k"], 1.3 * p["k"], 0.8 * p["k"], 1.1 * p["k"]], m=p["m"], h=p["h"], d=p["d"], c=c_check
+)
 state_jac, drive_jac = dual_axis_analysis.linear_jacobians(p_check)
 turn_coupling = float(np.max(np.abs(drive_jac[:2, [2, 5, 8]])))
 shift_coupling = float(np.max(np.abs(drive_jac[:2, [6, 7]])))
@@ -52,10 +52,12 @@ print("∂(q̈1, q̈2)/∂(θ, θ̇, θ̈):\n", drive_jac[:2, [2, 5, 8]])
 print("∂(q̈1, q̈2)/∂(f̈, g̈):\n", drive_jac[:2, [6, 7]])
 print("rotational damping ∂q̈3/∂q̇3:", state_jac[2, 5])
 assert turn_coupling <= 1e-6 * shift_coupling, drive_jac
-numbers.update({
-    "turn_coupling": f"${sci(turn_coupling)}$" if turn_coupling else "0",
-    "shift_coupling": fixed(shift_coupling, 3),
-})
+numbers.update(
+    {
+        "turn_coupling": f"${sci(turn_coupling)}$" if turn_coupling else "0",
+        "shift_coupling": fixed(shift_coupling, 3),
+    }
+)
 
 # %% [markdown]
 # ## What a readout fixed to the packaging measures
@@ -71,8 +73,9 @@ numbers.update({
 # %%
 rs = p["revolving_spinning"]
 t = np.linspace(0.0, rs["t_end"], p["n_t"])
-turning = {g: dual_axis.simulate("revolving_spinning", t, gamma=g, **model, **tol)
-           for g in rs["gammas"]}
+turning = {
+    g: dual_axis.simulate("revolving_spinning", t, gamma=g, **model, **tol) for g in rs["gammas"]
+}
 slow, fast = min(turning), max(turning)
 straight = dual_axis.simulate("revolving", t, gamma=slow, **model, **tol)
 reading = {g: dual_axis_analysis.packaging_readout(r) for g, r in turning.items()}
@@ -87,8 +90,13 @@ for row, g in enumerate((slow, fast)):
     for col, label in enumerate(("1", "2")):
         ax = axes[row, col]
         ax.plot(run.t[:end], run.q[col, :end], color="0.55", lw=0.9, label="inertial $q$")
-        ax.plot(run.t[:end], read[col, :end], color=plotting.CASE_COLORS[col], lw=1.1,
-                label=r"packaging $R^\mathsf{T}(\theta)q$")
+        ax.plot(
+            run.t[:end],
+            read[col, :end],
+            color=plotting.CASE_COLORS[col],
+            lw=1.1,
+            label=r"packaging $R^\mathsf{T}(\theta)q$",
+        )
         ax.set_ylabel(rf"component {label} [m]")
         ax.set_title(rf"$\gamma = {g:g}$ rad/s", fontsize=8)
     if run.breakdown_time is not None:  # drawn up to the breakdown only
@@ -103,23 +111,40 @@ style.savefig(fig, outputs["dual_axis_readout"])
 twist = float(np.max(np.abs(turning[slow].q[2])))
 # The mass starts at rest in the inertial frame (q̇3 = −θ̇) while the packaging turns.
 at_rest = (0.0, 0.0, -dual_axis.SPIN_RATE)
-alone = dual_axis.simulate("revolving_spinning", t, qdot0=at_rest, gamma=slow, F=0.0, **model,
-                           **tol)
-alone_unequal = dual_axis.simulate("revolving_spinning", t, qdot0=at_rest, gamma=slow, F=0.0,
-                                   k=p_check[:4], m=p["m"], h=p["h"], d=p["d"], **tol)
+alone = dual_axis.simulate(
+    "revolving_spinning", t, qdot0=at_rest, gamma=slow, F=0.0, **model, **tol
+)
+alone_unequal = dual_axis.simulate(
+    "revolving_spinning",
+    t,
+    qdot0=at_rest,
+    gamma=slow,
+    F=0.0,
+    k=p_check[:4],
+    m=p["m"],
+    h=p["h"],
+    d=p["d"],
+    **tol,
+)
 turn_alone = float(np.max(np.hypot(*alone.q[:2])))
 turn_alone_unequal = float(np.max(np.hypot(*alone_unequal.q[:2])))
 twist_unequal = float(np.max(np.abs(alone_unequal.q[2])))
-print(f"turned alone: max |q| = {turn_alone:.2e} m (equal springs), {turn_alone_unequal:.2e} m "
-      f"(unequal; twist {twist_unequal:.3f} rad)")
-numbers.update({
-    "inertial_change": fixed(inertial_change, 2), "twist_max": fixed(twist, 2),
-    "turn_alone": f"${sci(turn_alone)}$" if turn_alone else "0",
-    "turn_alone_unequal": f"${sci(turn_alone_unequal)}$",
-    "twist_unequal": fixed(twist_unequal, 3),
-    "readout_change": fixed(readout_change, 2),
-    "readout_gamma": f"{slow:g}", "readout_turn": fixed(float(turning[slow].packaging[2, -1]), 2),
-})
+print(
+    f"turned alone: max |q| = {turn_alone:.2e} m (equal springs), {turn_alone_unequal:.2e} m "
+    f"(unequal; twist {twist_unequal:.3f} rad)"
+)
+numbers.update(
+    {
+        "inertial_change": fixed(inertial_change, 2),
+        "twist_max": fixed(twist, 2),
+        "turn_alone": f"${sci(turn_alone)}$" if turn_alone else "0",
+        "turn_alone_unequal": f"${sci(turn_alone_unequal)}$",
+        "twist_unequal": fixed(twist_unequal, 3),
+        "readout_change": fixed(readout_change, 2),
+        "readout_gamma": f"{slow:g}",
+        "readout_turn": fixed(float(turning[slow].packaging[2, -1]), 2),
+    }
+)
 
 # %% [markdown]
 # ## Why the free paths curve: geometric nonlinearity
@@ -132,24 +157,37 @@ numbers.update({
 nl = p["nonlinearity"]
 direction = math.radians(nl["direction"])
 amplitudes = np.array(nl["amplitudes"])
-departure = np.array([dual_axis_analysis.path_departure(a, direction, nl["t_end"], p["n_t"], **model,
-                                              rtol=p["rtol"]) for a in amplitudes])
+departure = np.array(
+    [
+        dual_axis_analysis.path_departure(
+            a, direction, nl["t_end"], p["n_t"], **model, rtol=p["rtol"]
+        )
+        for a in amplitudes
+    ]
+)
 small = amplitudes <= nl["fit_max"]
 exponent, prefactor = dual_axis_analysis.power_law(amplitudes[small], departure[small])
 print(f"departure ≈ {prefactor:.3g} a^{exponent:.4f}")
 assert abs(exponent - 2) <= nl["exponent_tolerance"], exponent
 st = p["stationary"]
 released = [float(np.hypot(*q0[:2])) for q0 in st["q0"]]
-runs = [dual_axis.simulate("stationary", np.linspace(0.0, st["t_end"], p["n_t"]), q0=q0,
-                           **model, **tol) for q0 in st["q0"]]
+runs = [
+    dual_axis.simulate("stationary", np.linspace(0.0, st["t_end"], p["n_t"]), q0=q0, **model, **tol)
+    for q0 in st["q0"]
+]
 release_departure = max(dual_axis_analysis.line_departure(r.q[:2]) for r in runs)
 a_percent = math.sqrt(0.01 / prefactor)  # where the fitted law reaches a 1 % departure
 
 fig, ax = style.figure(figsize=(4.6, 3.4))
 ax.loglog(amplitudes, departure, "o", color="C0", ms=4, label=f"release at {nl['direction']:g}°")
 fit = np.geomspace(amplitudes.min(), amplitudes.max(), 50)
-ax.loglog(fit, prefactor * fit**exponent, color="0.4", lw=0.9,
-          label=rf"fit ${prefactor:.3g}\,a^{{{exponent:.3f}}}$")
+ax.loglog(
+    fit,
+    prefactor * fit**exponent,
+    color="0.4",
+    lw=0.9,
+    label=rf"fit ${prefactor:.3g}\,a^{{{exponent:.3f}}}$",
+)
 for a in sorted(set(released)):
     ax.axvline(a, color="C3", ls=":", lw=0.8)
 ax.axvline(released[0], color="C3", ls=":", lw=0.8, label="releases of the simulations")
@@ -158,15 +196,20 @@ ax.set_ylabel("departure from a straight line")
 ax.legend(fontsize=7)
 fig.tight_layout()
 style.savefig(fig, outputs["dual_axis_path_departure"])
-numbers.update({
-    "departure_exponent": fixed(exponent, 3), "departure_prefactor": f"{prefactor:.3g}",
-    "departure_exponent_tolerance": f"{nl['exponent_tolerance']:g}",
-    "departure_direction": f"{nl['direction']:g}",
-    "departure_one_percent_amplitude": fixed(a_percent, 3),
-    "release_min": fixed(min(released), 3), "release_max": fixed(max(released), 3),
-    "release_over_linear": f"{min(released) / a_percent:.1f}",
-    "release_departure_max": fixed(release_departure, 2), "t_release": f"{st['t_end']:g}",
-})
+numbers.update(
+    {
+        "departure_exponent": fixed(exponent, 3),
+        "departure_prefactor": f"{prefactor:.3g}",
+        "departure_exponent_tolerance": f"{nl['exponent_tolerance']:g}",
+        "departure_direction": f"{nl['direction']:g}",
+        "departure_one_percent_amplitude": fixed(a_percent, 3),
+        "release_min": fixed(min(released), 3),
+        "release_max": fixed(max(released), 3),
+        "release_over_linear": f"{min(released) / a_percent:.1f}",
+        "release_departure_max": fixed(release_departure, 2),
+        "t_release": f"{st['t_end']:g}",
+    }
+)
 
 # %% [markdown]
 # ## Cross-axis sensitivity with unequal springs
@@ -180,37 +223,51 @@ numbers.update({
 ca = p["cross_axis"]
 mismatch = np.array(ca["mismatch"])
 springs = [[p["k"], p["k"] * (1 + e), p["k"], p["k"] * (1 + e)] for e in mismatch]
-linear = np.array([dual_axis_analysis.cross_axis_sensitivity(k, p["m"], p["h"], p["d"])[1]
-                   for k in springs])
+linear = np.array(
+    [dual_axis_analysis.cross_axis_sensitivity(k, p["m"], p["h"], p["d"])[1] for k in springs]
+)
 static = []
 for k in springs:
-    q, _ = dual_axis_analysis.static_deflection([ca["acceleration"], 0.0], k, p["m"], p["h"], p["d"])
+    q, _ = dual_axis_analysis.static_deflection(
+        [ca["acceleration"], 0.0], k, p["m"], p["h"], p["d"]
+    )
     static.append(abs(q[1] / q[0]))
 static = np.array(static)
 closed = mismatch / (2 + mismatch)
 nonzero = mismatch > 0
 agreement = float(np.max(np.abs(static[nonzero] / linear[nonzero] - 1)))
-print(f"linear vs nonlinear: {agreement:.2e}; linear vs closed form: "
-      f"{np.max(np.abs(linear - closed)):.2e}")
+print(
+    f"linear vs nonlinear: {agreement:.2e}; linear vs closed form: "
+    f"{np.max(np.abs(linear - closed)):.2e}"
+)
 assert agreement <= ca["agreement_target"], agreement
 assert np.allclose(linear, closed, rtol=1e-9, atol=1e-12)
 
 fig, ax = style.figure(figsize=(4.6, 3.4))
 ax.plot(100 * mismatch, 100 * linear, color="C0", lw=1.1, label="linearised stiffness")
-ax.plot(100 * mismatch, 100 * static, "o", color="C1", ms=4, mfc="none",
-        label="static equilibrium, nonlinear forces")
+ax.plot(
+    100 * mismatch,
+    100 * static,
+    "o",
+    color="C1",
+    ms=4,
+    mfc="none",
+    label="static equilibrium, nonlinear forces",
+)
 ax.set_xlabel(r"spring mismatch $\varepsilon$ [%]")
 ax.set_ylabel("cross-axis sensitivity [%]")
 ax.legend(fontsize=7)
 fig.tight_layout()
 style.savefig(fig, outputs["dual_axis_cross_axis"])
 e_ref = float(mismatch[nonzero][np.argmin(np.abs(mismatch[nonzero] - 0.1))])
-numbers.update({
-    "cross_axis_agreement": f"${sci(agreement)}$",
-    "cross_axis_eps": f"{100 * e_ref:g}",
-    "cross_axis_at_eps": f"{100 * e_ref / (2 + e_ref):.2f} %",
-    "cross_axis_acceleration": f"{ca['acceleration']:g}",
-})
+numbers.update(
+    {
+        "cross_axis_agreement": f"${sci(agreement)}$",
+        "cross_axis_eps": f"{100 * e_ref:g}",
+        "cross_axis_at_eps": f"{100 * e_ref / (2 + e_ref):.2f} %",
+        "cross_axis_acceleration": f"{ca['acceleration']:g}",
+    }
+)
 
 # %% [markdown]
 # ## The rotational mode and the fast revolving case
@@ -230,16 +287,22 @@ assert abs(kappa3_numeric / kappa3 - 1) < 10 * q3**2, (kappa3, kappa3_numeric)
 K = dual_axis_analysis.stiffness_matrix(**model)
 orbit = dual_axis_analysis.orbit_amplitude(fast, p["k"], p["m"], 0.0)
 room = device.rest_length(p["h"], p["d"])
-numbers.update({
-    "rot_stiffness": f"${sci(abs(K[2, 2]))}$" if abs(K[2, 2]) > 0 else "0",
-    "rot_damping": f"${sci(rot_damping)}$" if rot_damping else "0",
-    "trans_damping_over_c": fixed(abs(state_jac[0, 3]) * p["m"] / c_check, 3),
-    "kappa3": fixed(kappa3, 3),
-    "fast_over_omega_t": fixed(fast / omega_t, 3), "omega_t": fixed(omega_t, 3),
-    "fast_orbit_over_F": fixed(orbit, 2), "rest_length": fixed(room, 3),
-    "fast_orbit_over_rest_length": f"{orbit * dual_axis.REVOLUTION / room:.1f}",
-    # The linear quasi-static deflection Fγ²/ω_t², against the room: the first quarter
-    # period already asks for more travel than the springs' rest length.
-    "fast_static_over_rest_length": fixed(dual_axis.REVOLUTION * fast**2 / omega_t**2 / room, 2),
-})
+numbers.update(
+    {
+        "rot_stiffness": f"${sci(abs(K[2, 2]))}$" if abs(K[2, 2]) > 0 else "0",
+        "rot_damping": f"${sci(rot_damping)}$" if rot_damping else "0",
+        "trans_damping_over_c": fixed(abs(state_jac[0, 3]) * p["m"] / c_check, 3),
+        "kappa3": fixed(kappa3, 3),
+        "fast_over_omega_t": fixed(fast / omega_t, 3),
+        "omega_t": fixed(omega_t, 3),
+        "fast_orbit_over_F": fixed(orbit, 2),
+        "rest_length": fixed(room, 3),
+        "fast_orbit_over_rest_length": f"{orbit * dual_axis.REVOLUTION / room:.1f}",
+        # The linear quasi-static deflection Fγ²/ω_t², against the room: the first quarter
+        # period already asks for more travel than the springs' rest length.
+        "fast_static_over_rest_length": fixed(
+            dual_axis.REVOLUTION * fast**2 / omega_t**2 / room, 2
+        ),
+    }
+)
 write_json(outputs["numbers"], numbers)

@@ -20,15 +20,24 @@ from matplotlib.animation import FuncAnimation, PillowWriter
 
 from mems_accel import dual_axis
 from mems_accel.figures import schematics, style
-from mems_accel.pipeline.results import fixed, write_json
 from mems_accel.pipeline import codegen
+from mems_accel.pipeline.results import fixed, write_json
 
 codegen.load_dual_axis(inputs["numeric"], required=workflow)  # the derivation step's code
 
 p, anim = params["dual_axis"], params["dual_axis"]["animation"]
 t = np.linspace(0.0, p["revolving_spinning"]["t_end"], p["n_t"])
-run = dual_axis.simulate("revolving_spinning", t, gamma=anim["gamma"], k=p["k"], m=p["m"],
-                         h=p["h"], d=p["d"], rtol=p["rtol"], atol=p["atol"])
+run = dual_axis.simulate(
+    "revolving_spinning",
+    t,
+    gamma=anim["gamma"],
+    k=p["k"],
+    m=p["m"],
+    h=p["h"],
+    d=p["d"],
+    rtol=p["rtol"],
+    atol=p["atol"],
+)
 broken = run.outside | run.spring_collapsed
 path = run.packaging[:2] + run.q[:2]  # centre of the proof mass in the inertial frame
 reach = float(np.max(np.abs(path))) + p["h"]
@@ -49,7 +58,9 @@ def frame_axes(ax):
 i = int(np.searchsorted(t, anim["snapshot_time"]))
 fig, ax = style.figure(figsize=(4.4, 4.4))
 ax.plot(*path[:, : i + 1], color="C1", lw=0.8, label="path of the proof mass")
-schematics.draw_dual_axis(ax, *dual_axis.vertices(run, i), centre=run.packaging[:2, i], broken=broken[i])
+schematics.draw_dual_axis(
+    ax, *dual_axis.vertices(run, i), centre=run.packaging[:2, i], broken=broken[i]
+)
 ax.set_title(f"$t = {t[i]:.2f}$ s" + (" (model broken down)" if broken[i] else ""))
 frame_axes(ax)
 ax.legend(loc="lower left", fontsize=7)
@@ -74,8 +85,11 @@ def draw(n):
     k = frames[n]
     trail.set_data(*path[:, : k + 1])
     label.set_text(f"t = {t[k]:5.2f} s" + ("  (broken down)" if broken[k] else ""))
-    return [trail, label, *drawing.update(*dual_axis.vertices(run, k), centre=run.packaging[:2, k],
-                                          broken=broken[k])]
+    return [
+        trail,
+        label,
+        *drawing.update(*dual_axis.vertices(run, k), centre=run.packaging[:2, k], broken=broken[k]),
+    ]
 
 
 movie = FuncAnimation(fig, draw, frames=len(frames), blit=True)
@@ -86,10 +100,13 @@ import os  # noqa: E402  (the rename keeps a killed build from leaving half a GI
 os.replace(gif + ".tmp.gif", gif)
 
 # %%
-write_json(outputs["numbers"], {
-    "snapshot_time": fixed(t[i], 2),
-    "frames": str(len(frames)),
-    "fps": str(anim["fps"]),
-    "gamma": f"{anim['gamma']:g}",
-    "broken_fraction": f"{100 * broken.mean():.0f} %",
-})
+write_json(
+    outputs["numbers"],
+    {
+        "snapshot_time": fixed(t[i], 2),
+        "frames": str(len(frames)),
+        "fps": str(anim["fps"]),
+        "gamma": f"{anim['gamma']:g}",
+        "broken_fraction": f"{100 * broken.mean():.0f} %",
+    },
+)

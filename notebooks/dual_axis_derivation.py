@@ -21,9 +21,9 @@ import time
 import numpy as np
 from IPython.display import Math, display
 
-from mems_accel.derivation import presentation
 from mems_accel import dual_axis
 from mems_accel.derivation import dual_axis as da
+from mems_accel.derivation import presentation
 from mems_accel.pipeline import codegen
 from mems_accel.pipeline.results import fixed, sci, write_json
 
@@ -33,8 +33,19 @@ derivation = da.derive()
 numeric = da.generate_numeric()
 derive_seconds = time.perf_counter() - start
 equations = presentation.dual_axis()
-for key in ("r_cm", "alpha", "beta", "psi", "kinetic", "potential", "dissipation",
-            "eom_1", "eom_2", "eom_3", "mass_matrix"):
+for key in (
+    "r_cm",
+    "alpha",
+    "beta",
+    "psi",
+    "kinetic",
+    "potential",
+    "dissipation",
+    "eom_1",
+    "eom_2",
+    "eom_3",
+    "mass_matrix",
+):
     display(Math(equations[key]))
 print(f"derivation and code generation: {derive_seconds:.2f} s")
 
@@ -66,12 +77,18 @@ if np.ndim(p["k"]) == 0:  # equal springs: √(2k/m) twice and 0, as the matrice
 # %%
 codegen.save_dual_axis(outputs["numeric"])  # later steps load the generated code from here
 write_json(outputs["equations"], equations)
-write_json(outputs["numbers"], {
-    "cross_check": f"${sci(max(worst, 1e-17))}$",
-    "omega_translation": fixed(omega[-1], 3),
-    "omega_translation_hz": fixed(omega[-1] / (2 * np.pi), 3),
-    "omega_rotation": fixed(abs(omega[0]), 3),
-    "source_omega0": fixed(np.sqrt(k_mean / p["m"]), 3),  # the source report's √(k/m)
-    "k": f"{k_mean:g}", "m": f"{p['m']:g}", "h": f"{p['h']:g}", "d": f"{p['d']:g}",
-    "rest_length": fixed(p["h"] / np.sqrt(2) - p["d"], 4),
-})
+write_json(
+    outputs["numbers"],
+    {
+        "cross_check": f"${sci(max(worst, 1e-17))}$",
+        "omega_translation": fixed(omega[-1], 3),
+        "omega_translation_hz": fixed(omega[-1] / (2 * np.pi), 3),
+        "omega_rotation": fixed(abs(omega[0]), 3),
+        "source_omega0": fixed(np.sqrt(k_mean / p["m"]), 3),  # the source report's √(k/m)
+        "k": f"{k_mean:g}",
+        "m": f"{p['m']:g}",
+        "h": f"{p['h']:g}",
+        "d": f"{p['d']:g}",
+        "rest_length": fixed(p["h"] / np.sqrt(2) - p["d"], 4),
+    },
+)

@@ -22,8 +22,8 @@ import numpy as np
 
 from mems_accel import dual_axis
 from mems_accel.figures import plotting, style
-from mems_accel.pipeline.results import fixed, sci, write_json
 from mems_accel.pipeline import codegen
+from mems_accel.pipeline.results import fixed, sci, write_json
 
 codegen.load_dual_axis(inputs["numeric"], required=workflow)  # the derivation step's code
 
@@ -43,7 +43,9 @@ def run(motion, t_end, **kwargs):
 def tolerance_change(motion, t_end, **kwargs):
     """Largest change of (q, q̇) when both tolerances are halved."""
     a = run(motion, t_end, **kwargs)
-    b = dual_axis.simulate(motion, times(t_end), **model, rtol=p["rtol"] / 2, atol=p["atol"] / 2, **kwargs)
+    b = dual_axis.simulate(
+        motion, times(t_end), **model, rtol=p["rtol"] / 2, atol=p["atol"] / 2, **kwargs
+    )
     return float(max(np.max(np.abs(a.q - b.q)), np.max(np.abs(a.qdot - b.qdot))))
 
 
@@ -59,8 +61,13 @@ assert drift <= p["energy_drift_target"], f"energy drift {drift:.2e}"
 
 fig, ax = style.figure(figsize=(4.4, 4.8))
 for color, r in zip(plotting.CASE_COLORS * 2, released):
-    ax.plot(r.q[0], r.q[1], color=color, lw=0.9,
-            label=rf"$q_0 = ({r.q[0, 0]:g}, {r.q[1, 0]:g}, {r.q[2, 0]:g})$")
+    ax.plot(
+        r.q[0],
+        r.q[1],
+        color=color,
+        lw=0.9,
+        label=rf"$q_0 = ({r.q[0, 0]:g}, {r.q[1, 0]:g}, {r.q[2, 0]:g})$",
+    )
     ax.plot(r.q[0, 0], r.q[1, 0], "o", color=color, ms=3)
 ax.set_aspect("equal")
 ax.set_xlabel(r"$q_1$ [m]")
@@ -79,8 +86,12 @@ revolving = run("revolving", rv["t_end"], gamma=rv["gamma"])
 spinning = {g: run("revolving_spinning", rs["t_end"], gamma=g) for g in rs["gammas"]}
 style.savefig(plotting.dual_axis_phase_portraits(revolving), outputs["dual_axis_revolving"])
 slow, fast = min(spinning), max(spinning)
-style.savefig(plotting.dual_axis_phase_portraits(spinning[slow]), outputs["dual_axis_revolving_spinning_slow"])
-style.savefig(plotting.dual_axis_phase_portraits(spinning[fast]), outputs["dual_axis_revolving_spinning_fast"])
+style.savefig(
+    plotting.dual_axis_phase_portraits(spinning[slow]), outputs["dual_axis_revolving_spinning_slow"]
+)
+style.savefig(
+    plotting.dual_axis_phase_portraits(spinning[fast]), outputs["dual_axis_revolving_spinning_fast"]
+)
 
 changes = {
     "stationary": tolerance_change("stationary", st["t_end"], q0=st["q0"][0]),
@@ -124,22 +135,31 @@ with open(outputs["runs"], "w", newline="") as fh:
 
 c_max = max(dm["c"])
 final = dual_axis.energy(damped[c_max])
-write_json(outputs["numbers"], {
-    "energy_drift": f"${sci(drift)}$",
-    "energy_drift_target": f"${sci(p['energy_drift_target'], 1)}$",
-    "tolerance_change": f"${sci(max(changes.values()))}$",
-    "tolerance_target": f"${sci(p['tolerance_target'], 1)}$",
-    "rtol": f"${sci(p['rtol'], 1)}$", "atol": f"${sci(p['atol'], 1)}$",
-    "n_released": str(len(released)),
-    "t_stationary": f"{st['t_end']:g}", "t_revolving": f"{rv['t_end']:g}",
-    "gamma_revolving": f"{rv['gamma']:g}", "gamma_slow": f"{slow:g}", "gamma_fast": f"{fast:g}",
-    "revolving_broken": "does not" if revolving.breakdown_time is None else "does",
-    "slow_broken": "does not" if spinning[slow].breakdown_time is None else "does",
-    "fast_breakdown": "never" if spinning[fast].breakdown_time is None else f"{spinning[fast].breakdown_time:.2f}",
-    "fast_max_q": fixed(float(np.max(np.hypot(*spinning[fast].q[:2]))), 2),
-    "q3_max_slow": fixed(float(np.max(np.abs(spinning[slow].q[2]))), 3),
-    "q3_max_revolving": fixed(float(np.max(np.abs(revolving.q[2]))), 3),
-    "c_max": f"{c_max:g}",
-    "energy_left": f"${sci(float(final[-1] / final[0]))}$",
-    "t_damped": f"{dm['t_end']:g}",
-})
+write_json(
+    outputs["numbers"],
+    {
+        "energy_drift": f"${sci(drift)}$",
+        "energy_drift_target": f"${sci(p['energy_drift_target'], 1)}$",
+        "tolerance_change": f"${sci(max(changes.values()))}$",
+        "tolerance_target": f"${sci(p['tolerance_target'], 1)}$",
+        "rtol": f"${sci(p['rtol'], 1)}$",
+        "atol": f"${sci(p['atol'], 1)}$",
+        "n_released": str(len(released)),
+        "t_stationary": f"{st['t_end']:g}",
+        "t_revolving": f"{rv['t_end']:g}",
+        "gamma_revolving": f"{rv['gamma']:g}",
+        "gamma_slow": f"{slow:g}",
+        "gamma_fast": f"{fast:g}",
+        "revolving_broken": "does not" if revolving.breakdown_time is None else "does",
+        "slow_broken": "does not" if spinning[slow].breakdown_time is None else "does",
+        "fast_breakdown": "never"
+        if spinning[fast].breakdown_time is None
+        else f"{spinning[fast].breakdown_time:.2f}",
+        "fast_max_q": fixed(float(np.max(np.hypot(*spinning[fast].q[:2]))), 2),
+        "q3_max_slow": fixed(float(np.max(np.abs(spinning[slow].q[2]))), 3),
+        "q3_max_revolving": fixed(float(np.max(np.abs(revolving.q[2]))), 3),
+        "c_max": f"{c_max:g}",
+        "energy_left": f"${sci(float(final[-1] / final[0]))}$",
+        "t_damped": f"{dm['t_end']:g}",
+    },
+)

@@ -28,9 +28,18 @@ for e in records + remarks:
 failed = [e.id for e in records + remarks if not e.passed]
 assert not failed, f"errata whose checks did not pass: {failed}"
 by_class = errata.counts(records)
-write_json(outputs["errata"], {"errata": [asdict(e) for e in records],
-                               "remarks": [asdict(e) for e in remarks]})
-write_json(outputs["tables"], {"errata": errata.table(records),
-                               "remarks": errata.remarks_table(remarks)})
-write_json(outputs["numbers"], {"n_errata": str(len(records)), "n_remarks": str(len(remarks)),
-                                **{f"n_{c}": str(n) for c, n in by_class.items()}})
+write_json(
+    outputs["errata"],
+    {"errata": [asdict(e) for e in records], "remarks": [asdict(e) for e in remarks]},
+)
+write_json(
+    outputs["tables"], {"errata": errata.table(records), "remarks": errata.remarks_table(remarks)}
+)
+write_json(
+    outputs["numbers"],
+    {
+        "n_errata": str(len(records)),
+        "n_remarks": str(len(remarks)),
+        **{f"n_{c}": str(n) for c, n in by_class.items()},
+    },
+)

@@ -20,8 +20,8 @@ import sympy as sm
 
 from mems_accel import linearity, single_axis
 from mems_accel.derivation import linearity as lin
-from mems_accel.figures import style
 from mems_accel.derivation import presentation
+from mems_accel.figures import style
 from mems_accel.pipeline.results import fixed, write_json
 from mems_accel.pipeline.tables import Column, markdown_table, text
 
@@ -72,10 +72,22 @@ assert min_on_grid and rises_above, (min_on_grid, rises_above)
 
 fig, ax = style.figure(figsize=(5.6, 3.4))
 ax.loglog(zetas, w_ts, color="C0", lw=1.0, label=rf"$\omega_0 t_s$, {100 * tol:g} % band")
-ax.loglog(zetas, np.log(1 / tol) / zetas, color="0.5", ls="--", lw=0.8,
-          label=r"$\ln(1/\mathrm{tol})/\zeta$")
-ax.loglog(zetas, 2 * zetas * np.log(1 / tol), color="0.5", ls=":", lw=0.8,
-          label=r"$2\zeta\ln(1/\mathrm{tol})$")
+ax.loglog(
+    zetas,
+    np.log(1 / tol) / zetas,
+    color="0.5",
+    ls="--",
+    lw=0.8,
+    label=r"$\ln(1/\mathrm{tol})/\zeta$",
+)
+ax.loglog(
+    zetas,
+    2 * zetas * np.log(1 / tol),
+    color="0.5",
+    ls=":",
+    lw=0.8,
+    label=r"$2\zeta\ln(1/\mathrm{tol})$",
+)
 ax.plot([z_fast], [w_ts_min], "o", color="C3", ms=4, label=rf"fastest, $\zeta = {z_fast:.3f}$")
 ax.axvline(z_opt, color="C2", lw=0.9, label=rf"$\zeta_{{\mathrm{{opt}}}}$ for $E = {E:g}$")
 ax.set_ylim(0.5 * w_ts_min, 2 * w_ts.max())
@@ -96,8 +108,10 @@ assert abs(z_sym - linearity.optimal_damping_ratio_closed_form(E)) < 1e-12
 gam, w0, lam = lin.gamma, lin.omega0, lin.lam
 H_sym = -1 / (w0**2 - gam**2 + 2 * sm.I * lam * gam)
 tau_sym = sm.simplify(sm.diff(sm.atan(2 * lam * gam / (w0**2 - gam**2)), gam))
-equations = {**lin.zeta_opt_latex(),
-             **presentation.frequency_response(H_sym, tau_sym, lin.zeta_opt())}
+equations = {
+    **lin.zeta_opt_latex(),
+    **presentation.frequency_response(H_sym, tau_sym, lin.zeta_opt()),
+}
 for eq in equations.values():
     print(eq)
 
@@ -106,23 +120,39 @@ rows = []
 for zeta in p["zeta"]:
     x3 = single_axis.gain_crossing(zeta)
     peak = linearity.peak_ratio(zeta)
-    rows.append(f"| {zeta:g} | {1 / (2 * zeta):.3g} | {20 * np.log10(peak):.2f} "
-                f"| {'n/a' if np.isnan(x3) else f'{x3:.3f}'} "
-                f"| {2 * zeta:.3g} | {single_axis.settling_time(1.0, zeta, tol):.3g} |")
-table = ("| $\\zeta$ | $Q$ | peak gain [dB] | +3 dB at $\\gamma/\\omega_0$ | $\\omega_0\\tau(0)$ "
-         "| $\\omega_0 t_s$ |\n|---:|---:|---:|---:|---:|---:|\n" + "\n".join(rows))
+    rows.append(
+        f"| {zeta:g} | {1 / (2 * zeta):.3g} | {20 * np.log10(peak):.2f} "
+        f"| {'n/a' if np.isnan(x3) else f'{x3:.3f}'} "
+        f"| {2 * zeta:.3g} | {single_axis.settling_time(1.0, zeta, tol):.3g} |"
+    )
+table = (
+    "| $\\zeta$ | $Q$ | peak gain [dB] | +3 dB at $\\gamma/\\omega_0$ | $\\omega_0\\tau(0)$ "
+    "| $\\omega_0 t_s$ |\n|---:|---:|---:|---:|---:|---:|\n" + "\n".join(rows)
+)
 print(table)
 write_json(outputs["equations"], equations)
 nomenclature = markdown_table(
-    [Column("symbol", "", text, align="center"), Column("meaning", "", text, align="left"),
-     Column("unit", "", text, align="left")], presentation.nomenclature())
+    [
+        Column("symbol", "", text, align="center"),
+        Column("meaning", "", text, align="left"),
+        Column("unit", "", text, align="left"),
+    ],
+    presentation.nomenclature(),
+)
 write_json(outputs["tables"], {"damping_ratios": table, "nomenclature": nomenclature})
-write_json(outputs["numbers"], {
-    "tol_percent": f"{100 * tol:g} %", "E": f"{E:g}",
-    "zeta_fastest": fixed(z_fast, 3), "omega0_ts_min": fixed(w_ts_min, 2),
-    "zeta_opt": fixed(z_opt, 3), "omega0_ts_at_zeta_opt": fixed(w_ts_opt, 2),
-    "ts_ratio_at_zeta_opt": fixed(w_ts_opt / w_ts_min, 2),
-    "heavy_ratio": fixed(heavy, 4), "zeta_heavy": f"{zetas[-1]:g}",
-    "x_plus3db_undamped": fixed(single_axis.gain_crossing(0.0), 3),
-    "zeta_no_plus3db": fixed(np.sqrt((1 - 1 / np.sqrt(2)) / 2), 3),
-})
+write_json(
+    outputs["numbers"],
+    {
+        "tol_percent": f"{100 * tol:g} %",
+        "E": f"{E:g}",
+        "zeta_fastest": fixed(z_fast, 3),
+        "omega0_ts_min": fixed(w_ts_min, 2),
+        "zeta_opt": fixed(z_opt, 3),
+        "omega0_ts_at_zeta_opt": fixed(w_ts_opt, 2),
+        "ts_ratio_at_zeta_opt": fixed(w_ts_opt / w_ts_min, 2),
+        "heavy_ratio": fixed(heavy, 4),
+        "zeta_heavy": f"{zetas[-1]:g}",
+        "x_plus3db_undamped": fixed(single_axis.gain_crossing(0.0), 3),
+        "zeta_no_plus3db": fixed(np.sqrt((1 - 1 / np.sqrt(2)) / 2), 3),
+    },
+)

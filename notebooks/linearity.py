@@ -7,7 +7,8 @@
 # $\gamma$, keeps the $\gamma^2$ term, and obtains a bound $\gamma_{max}$.  Here the series is
 # rederived, the exact first crossing of $|r - 1| = E$ is computed from the full amplitude
 # (two quadratics in $\gamma^2$, cross-checked by an independent bracketing root-finder), and
-# the two are compared.  The source report's claims about damping are tested against the exact result.
+# the two are compared.  The source report's claims about damping are tested against the exact
+# result.
 
 # %% tags=["parameters"]
 # Defaults for working by hand; under the workflow an injected cell takes this one's place.
@@ -22,10 +23,10 @@ import csv
 import numpy as np
 from matplotlib.lines import Line2D
 
-from mems_accel.derivation import presentation
 from mems_accel import linearity
-from mems_accel.figures import plotting, style
 from mems_accel.derivation import linearity as lin
+from mems_accel.derivation import presentation
+from mems_accel.figures import plotting, style
 from mems_accel.pipeline.results import fixed, sci, write_json
 from mems_accel.pipeline.tables import Column, decimals, markdown_table, percent, significant, text
 
@@ -50,15 +51,25 @@ assert all(symbolic.values()), "symbolic linearity checks failed"
 
 # %%
 grids = {"source": (source_omega0, source_lam), "wide": (p["omega0_wide"], p["lam_wide"])}
-for name, (w, lam) in grids.items():
+for w, lam in grids.values():
     linearity.verify(w, lam, p["E"], rtol=p["rtol"])
 # The source report's pairs may also lie in the wider grid: count each (ω₀, λ, E) once, and
 # say how many distinct (ζ, E) that is, since γ_max/ω₀ depends on ζ and E alone.
-cases = sorted({(float(w), float(lam), float(E)) for ws, lams in grids.values()
-                for w in ws for lam in lams for E in p["E"]})
+cases = sorted(
+    {
+        (float(w), float(lam), float(E))
+        for ws, lams in grids.values()
+        for w in ws
+        for lam in lams
+        for E in p["E"]
+    }
+)
 n_verified = len(cases)
 n_distinct = len({(round(lam / w, 12), E) for w, lam, E in cases})
-print(f"{n_verified} distinct cases ({n_distinct} distinct (zeta, E)) verified to rtol = {p['rtol']:g}")
+print(
+    f"{n_verified} distinct cases ({n_distinct} distinct (zeta, E)) verified"
+    f" to rtol = {p['rtol']:g}"
+)
 
 # %% [markdown]
 # ## The source report's nine cases
@@ -74,18 +85,33 @@ with open(outputs["comparison"], "w", newline="") as fh:
 
 
 source_columns = [
-    Column("$\\omega_0$", "rad/s", significant(2)), Column("$\\lambda$", "1/s", significant(2)),
-    Column("$E$", "", significant(1)), Column("exact $\\gamma_{max}$", "rad/s", significant(4)),
+    Column("$\\omega_0$", "rad/s", significant(2)),
+    Column("$\\lambda$", "1/s", significant(2)),
+    Column("$E$", "", significant(1)),
+    Column("exact $\\gamma_{max}$", "rad/s", significant(4)),
     Column("side", "", text, align="center"),
     Column("series estimate", "rad/s", significant(4)),
     Column("series error", "%", percent(2)),
     Column("$\\omega_0\\sqrt{E}$", "rad/s", significant(4)),
     Column("error of $\\omega_0\\sqrt{E}$", "%", percent(2)),
 ]
-source_table = markdown_table(source_columns, [
-    (r["omega0"], r["lam"], r["E"], r["gamma_max_exact"], f"${r['side']}$",
-     r["gamma_max_series"] if r["series_applicable"] else None, r["rel_err_series"],
-     r["gamma_max_small_damping"], r["rel_err_small_damping"]) for r in rows])
+source_table = markdown_table(
+    source_columns,
+    [
+        (
+            r["omega0"],
+            r["lam"],
+            r["E"],
+            r["gamma_max_exact"],
+            f"${r['side']}$",
+            r["gamma_max_series"] if r["series_applicable"] else None,
+            r["rel_err_series"],
+            r["gamma_max_small_damping"],
+            r["rel_err_small_damping"],
+        )
+        for r in rows
+    ],
+)
 print(source_table)
 
 # %% [markdown]
@@ -104,8 +130,9 @@ for color, E in zip(("C0", "C1", "C2", "C3"), p["E"]):
     axes[0].plot(zeta, linearity.gamma_max_series(1.0, zeta, E), color=color, ls="--", lw=0.8)
     series = linearity.gamma_max_series(1.0, zeta, E) / exact - 1
     axes[1].plot(zeta, 100 * series, color=color)
-    axes[1].plot(zeta, 100 * (linearity.gamma_max_small_damping(1.0, E) / exact - 1),
-                 color=color, ls=":")
+    axes[1].plot(
+        zeta, 100 * (linearity.gamma_max_small_damping(1.0, E) / exact - 1), color=color, ls=":"
+    )
 for ax in axes:
     ax.axvline(1 / np.sqrt(2), color="0.5", lw=0.7)
     ax.set_xlabel(r"$\zeta = \lambda/\omega_0$ [1]")
@@ -116,11 +143,19 @@ axes[0].set_ylabel(r"$\gamma_\mathrm{max}/\omega_0$ [1]")
 axes[1].set_ylim(-100, 100)
 axes[1].set_ylabel(r"error of the approximation to $\gamma_\mathrm{max}$ [%]")
 plotting.note(axes[1], "axis cut at ±100 %: the series\nbound diverges at ζ = 1/√2 (grey)")
-axes[0].legend(handles=axes[0].get_legend_handles_labels()[0]
-               + plotting.style_key("exact", "series, γ² term"), fontsize=7, loc="upper left")
-axes[1].legend(handles=[Line2D([], [], color="0.15", label="series, γ² term"),
-                        Line2D([], [], color="0.15", ls=":", label=r"$\omega_0\sqrt{E}$")],
-               fontsize=7, loc="lower right")
+axes[0].legend(
+    handles=axes[0].get_legend_handles_labels()[0] + plotting.style_key("exact", "series, γ² term"),
+    fontsize=7,
+    loc="upper left",
+)
+axes[1].legend(
+    handles=[
+        Line2D([], [], color="0.15", label="series, γ² term"),
+        Line2D([], [], color="0.15", ls=":", label=r"$\omega_0\sqrt{E}$"),
+    ],
+    fontsize=7,
+    loc="lower right",
+)
 fig.tight_layout()
 style.savefig(fig, outputs["linearity_errors"])
 
@@ -134,8 +169,9 @@ style.savefig(fig, outputs["linearity_errors"])
 E_map = np.linspace(p["E_map_max"] / p["n_E"], p["E_map_max"], p["n_E"])
 grid = linearity.gamma_max_map(zeta, E_map)
 fig, ax = style.figure(figsize=(5.6, 3.6))
-mesh = ax.pcolormesh(zeta, E_map, grid["gamma_max_over_omega0"], shading="nearest", cmap="viridis",
-                     rasterized=True)
+mesh = ax.pcolormesh(
+    zeta, E_map, grid["gamma_max_over_omega0"], shading="nearest", cmap="viridis", rasterized=True
+)
 fig.colorbar(mesh, ax=ax, label=r"$\gamma_\mathrm{max}/\omega_0$ [1]")
 ax.plot(grid["zeta_opt"], E_map, color="w", lw=1.2, label=r"$\zeta_\mathrm{opt}(E)$")
 ax.axvline(1 / np.sqrt(2), color="w", ls="--", lw=0.9, label=r"$\zeta = 1/\sqrt{2}$")
@@ -148,11 +184,18 @@ style.savefig(fig, outputs["gamma_max_map"])
 
 optimal = {E: linearity.optimal_damping_ratio(E) for E in p["E"]}
 opt_table = markdown_table(
-    [Column("$E$", "", significant(1)), Column("$\\zeta_{opt}$", "", decimals(4)),
-     Column("$\\gamma_{max}/\\omega_0$ at $\\zeta_{opt}$", "", decimals(4)),
-     Column("at $\\zeta = 1/\\sqrt2$", "", decimals(4)), Column("$\\sqrt{E}$", "", decimals(4))],
-    [(E, o.zeta, o.gamma_max_over_omega0, o.gamma_max_over_omega0_butterworth, np.sqrt(E))
-     for E, o in optimal.items()])
+    [
+        Column("$E$", "", significant(1)),
+        Column("$\\zeta_{opt}$", "", decimals(4)),
+        Column("$\\gamma_{max}/\\omega_0$ at $\\zeta_{opt}$", "", decimals(4)),
+        Column("at $\\zeta = 1/\\sqrt2$", "", decimals(4)),
+        Column("$\\sqrt{E}$", "", decimals(4)),
+    ],
+    [
+        (E, o.zeta, o.gamma_max_over_omega0, o.gamma_max_over_omega0_butterworth, np.sqrt(E))
+        for E, o in optimal.items()
+    ],
+)
 print(opt_table)
 
 # %% [markdown]
@@ -173,23 +216,32 @@ trend_lams = ", ".join(f"{r['lam']:g}" for r in stiff)
 no_series = sorted({(r["omega0"], r["lam"]) for r in rows if not r["series_applicable"]})
 write_json(outputs["equations"], equations)
 write_json(outputs["tables"], {"source_cases": source_table, "optimal_damping": opt_table})
-write_json(outputs["numbers"], {
-    "n_verified": str(n_verified),
-    "n_distinct_zeta_E": str(n_distinct),
-    "trend_omega0": f"{max(source_omega0):g}", "trend": trend, "trend_lams": trend_lams,
-    "rtol": f"${sci(p['rtol'], 1)}$",
-    "E_list": ", ".join(f"{E:g}" for E in p["E"]),
-    "E_mid": f"{E_mid:g}",
-    "zeta_opt_mid": fixed(optimal[E_mid].zeta, 3),
-    "zeta_opt_low": fixed(min(o.zeta for o in optimal.values()), 2),
-    "zeta_opt_high": fixed(max(o.zeta for o in optimal.values()), 2),
-    "E_low_percent": f"{100 * min(p['E']):g} %", "E_high_percent": f"{100 * max(p['E']):g} %",
-    "gain_mid": fixed(optimal[E_mid].gamma_max_over_omega0 / optimal[E_mid].gamma_max_over_omega0_butterworth, 2),
-    "series_error_max": f"{100 * max(series_errors):.1f} %",
-    "n_no_series": str(len(no_series)),
-    "slope_large_zeta": fixed(findings["slope_at_largest_zeta"], 3),
-    "butterworth": fixed(linearity.BUTTERWORTH_ZETA, 4),
-})
+write_json(
+    outputs["numbers"],
+    {
+        "n_verified": str(n_verified),
+        "n_distinct_zeta_E": str(n_distinct),
+        "trend_omega0": f"{max(source_omega0):g}",
+        "trend": trend,
+        "trend_lams": trend_lams,
+        "rtol": f"${sci(p['rtol'], 1)}$",
+        "E_list": ", ".join(f"{E:g}" for E in p["E"]),
+        "E_mid": f"{E_mid:g}",
+        "zeta_opt_mid": fixed(optimal[E_mid].zeta, 3),
+        "zeta_opt_low": fixed(min(o.zeta for o in optimal.values()), 2),
+        "zeta_opt_high": fixed(max(o.zeta for o in optimal.values()), 2),
+        "E_low_percent": f"{100 * min(p['E']):g} %",
+        "E_high_percent": f"{100 * max(p['E']):g} %",
+        "gain_mid": fixed(
+            optimal[E_mid].gamma_max_over_omega0 / optimal[E_mid].gamma_max_over_omega0_butterworth,
+            2,
+        ),
+        "series_error_max": f"{100 * max(series_errors):.1f} %",
+        "n_no_series": str(len(no_series)),
+        "slope_large_zeta": fixed(findings["slope_at_largest_zeta"], 3),
+        "butterworth": fixed(linearity.BUTTERWORTH_ZETA, 4),
+    },
+)
 
 # %% [markdown]
 # ## Explore by hand

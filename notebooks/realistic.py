@@ -42,7 +42,8 @@ needed_tol = x_undamped / x_stated - 1  # the least "about" that any damping can
 zeta_dev = single_axis.damping_for_gain_crossing((1 + p["bandwidth_rel_tol"]) * x_stated)
 assert np.isfinite(zeta_dev), (
     f"no damping puts +3 dB within {p['bandwidth_rel_tol']:g} of the stated frequency; "
-    f"at least {needed_tol:.4f} is needed")
+    f"at least {needed_tol:.4f} is needed"
+)
 Q_min = 1 / (2 * zeta_dev)
 f_plus3 = single_axis.gain_crossing(zeta_dev) * p["f_res_hz"]
 gain_at_stated = single_axis.gain_db(1.0, zeta_dev, x_stated)
@@ -59,6 +60,7 @@ print(f"zeta <= {zeta_dev:.4f} (Q >= {Q_min:.3g}); +3 dB at {f_plus3:.0f} Hz")
 # $[0, B]$ its r.m.s. value is $a_n\sqrt{B}$.  Each row uses its own $Q = 1/(2\zeta)$; for the
 # device, $Q_{min}$ makes the noise an upper bound.
 
+
 # %%
 def density(zeta):
     """Brownian noise density [m s⁻² Hz^-1/2] at damping ratio `zeta`."""
@@ -74,14 +76,28 @@ for zeta in [zeta_dev, *p["zeta"]]:
         rows.append((zeta, E, gmax / (2 * np.pi), linearity.SIDE_LABELS[side]))
 ug_rthz = "µg/√Hz"
 linear_range = markdown_table(
-    [Column("$\\zeta$", "", text), Column("$E$", "", significant(1)),
-     Column("linear up to", "kHz", significant(3)),
-     Column("fraction of $f_\\mathrm{res}$", "", decimals(3)),
-     Column("side", "", text, align="center"),
-     Column("noise density", ug_rthz, significant(3)),
-     Column("noise over the band", "mg rms", significant(3))],
-    [(f"{z:.3g}" + (" (device)" if z == zeta_dev else ""), E, f / 1e3, f / p["f_res_hz"],
-      f"${s}$", density(z) * ug, density(z) * np.sqrt(f) * mg) for z, E, f, s in rows])
+    [
+        Column("$\\zeta$", "", text),
+        Column("$E$", "", significant(1)),
+        Column("linear up to", "kHz", significant(3)),
+        Column("fraction of $f_\\mathrm{res}$", "", decimals(3)),
+        Column("side", "", text, align="center"),
+        Column("noise density", ug_rthz, significant(3)),
+        Column("noise over the band", "mg rms", significant(3)),
+    ],
+    [
+        (
+            f"{z:.3g}" + (" (device)" if z == zeta_dev else ""),
+            E,
+            f / 1e3,
+            f / p["f_res_hz"],
+            f"${s}$",
+            density(z) * ug,
+            density(z) * np.sqrt(f) * mg,
+        )
+        for z, E, f, s in rows
+    ],
+)
 print(linear_range)
 
 # %%
@@ -113,27 +129,39 @@ style.savefig(fig, outputs["realistic_linear_range"])
 band = {E: f_ for z, E, f_, _ in rows if z == zeta_dev}
 best = max((r for r in rows if r[1] == p["E"][0] and r[0] != zeta_dev), key=lambda r: r[2])
 write_json(outputs["tables"], {"linear_range": linear_range})
-write_json(outputs["numbers"], {
-    "device": p["device"], "source": p["source"],
-    "f_res_khz": f"{p['f_res_hz'] / 1e3:g}", "bandwidth_khz": f"{p['bandwidth_hz'] / 1e3:g}",
-    "m_ug": f"{p['m_kg'] * 1e9:g}",
-    "k": f"${sci(k, 3)}$", "omega0": f"${sci(omega0, 3)}$",
-    "per_g_pm": fixed(per_g * 1e12, 1),
-    "E_small": f"{p['E'][0]:g}", "E_small_percent": f"{100 * p['E'][0]:g} %",
-    "n_zeta": str(len(p["zeta"])),
-    "plus3db_undamped_khz": fixed(x_undamped * p["f_res_hz"] / 1e3, 2),
-    "gain_at_stated_undamped_db": fixed(gain_at_stated_undamped, 2),
-    "needed_rel_tol_percent": f"{100 * needed_tol:.1f} %",
-    "bandwidth_rel_tol_percent": f"{100 * p['bandwidth_rel_tol']:g} %",
-    "zeta_device": fixed(zeta_dev, 3), "Q_min": f"{Q_min:.2g}",
-    "plus3db_device_khz": fixed(f_plus3 / 1e3, 2), "gain_at_stated_db": fixed(gain_at_stated, 2),
-    "E_3db": fixed(E_3db, 3), "T": f"{p['T']:g}",
-    "noise_ug_rthz": f"{a_n * ug:.3g}", "noise_m_s2_rthz": f"${sci(a_n, 2)}$",
-    "noise_displacement_fm_rthz": f"{a_n / omega0**2 * 1e15:.3g}",
-    "band_small_khz": f"{band[p['E'][0]] / 1e3:.2f}",
-    "noise_band_small_mg": f"{a_n * np.sqrt(band[p['E'][0]]) * mg:.3g}",
-    "noise_plus3db_mg": f"{a_n * np.sqrt(f_plus3) * mg:.3g}",
-    "resolution_band_small_fm": f"{a_n * np.sqrt(band[p['E'][0]]) / omega0**2 * 1e15:.3g}",
-    # kept for the report's current text: the widest E_small band among the designs
-    "best_zeta": f"{best[0]:g}", "best_khz": f"{best[2] / 1e3:.1f}",
-})
+write_json(
+    outputs["numbers"],
+    {
+        "device": p["device"],
+        "source": p["source"],
+        "f_res_khz": f"{p['f_res_hz'] / 1e3:g}",
+        "bandwidth_khz": f"{p['bandwidth_hz'] / 1e3:g}",
+        "m_ug": f"{p['m_kg'] * 1e9:g}",
+        "k": f"${sci(k, 3)}$",
+        "omega0": f"${sci(omega0, 3)}$",
+        "per_g_pm": fixed(per_g * 1e12, 1),
+        "E_small": f"{p['E'][0]:g}",
+        "E_small_percent": f"{100 * p['E'][0]:g} %",
+        "n_zeta": str(len(p["zeta"])),
+        "plus3db_undamped_khz": fixed(x_undamped * p["f_res_hz"] / 1e3, 2),
+        "gain_at_stated_undamped_db": fixed(gain_at_stated_undamped, 2),
+        "needed_rel_tol_percent": f"{100 * needed_tol:.1f} %",
+        "bandwidth_rel_tol_percent": f"{100 * p['bandwidth_rel_tol']:g} %",
+        "zeta_device": fixed(zeta_dev, 3),
+        "Q_min": f"{Q_min:.2g}",
+        "plus3db_device_khz": fixed(f_plus3 / 1e3, 2),
+        "gain_at_stated_db": fixed(gain_at_stated, 2),
+        "E_3db": fixed(E_3db, 3),
+        "T": f"{p['T']:g}",
+        "noise_ug_rthz": f"{a_n * ug:.3g}",
+        "noise_m_s2_rthz": f"${sci(a_n, 2)}$",
+        "noise_displacement_fm_rthz": f"{a_n / omega0**2 * 1e15:.3g}",
+        "band_small_khz": f"{band[p['E'][0]] / 1e3:.2f}",
+        "noise_band_small_mg": f"{a_n * np.sqrt(band[p['E'][0]]) * mg:.3g}",
+        "noise_plus3db_mg": f"{a_n * np.sqrt(f_plus3) * mg:.3g}",
+        "resolution_band_small_fm": f"{a_n * np.sqrt(band[p['E'][0]]) / omega0**2 * 1e15:.3g}",
+        # kept for the report's current text: the widest E_small band among the designs
+        "best_zeta": f"{best[0]:g}",
+        "best_khz": f"{best[2] / 1e3:.1f}",
+    },
+)

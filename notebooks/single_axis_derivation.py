@@ -15,7 +15,6 @@ workflow = False  # the workflow's injected cell sets True
 params, inputs, outputs = defaults("single_axis_derivation")
 
 # %%
-import sympy as sm
 from IPython.display import Math, display
 
 from mems_accel.derivation import presentation
@@ -39,16 +38,29 @@ for key in ("kinetic", "potential", "lagrangian", "dissipation", "euler_lagrange
 # ## Steady state, homogeneous solutions, resonance and limits
 
 # %%
-for key in ("amplitude", "phase", "steady_state", "q_h_overdamped", "q_h_critical",
-            "q_h_underdamped", "constants_overdamped", "constants_critical",
-            "constants_underdamped", "dA_dgamma", "resonance", "limit_gamma",
-            "limit_omega0", "approximation"):
+for key in (
+    "amplitude",
+    "phase",
+    "steady_state",
+    "q_h_overdamped",
+    "q_h_critical",
+    "q_h_underdamped",
+    "constants_overdamped",
+    "constants_critical",
+    "constants_underdamped",
+    "dA_dgamma",
+    "resonance",
+    "limit_gamma",
+    "limit_omega0",
+    "approximation",
+):
     display(Math(equations[key]))
 
 # %% [markdown]
 # ## Checks
 # Each claim is substituted back and its residual simplified; a claim holds when the
-# residual is zero (or, for the source report's misprints, when it is not).  A failed check stops the
+# residual is zero (or, for the source report's misprints, when it is not).  A failed check
+# stops the
 # workflow here.
 
 # %%

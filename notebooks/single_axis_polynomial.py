@@ -17,11 +17,10 @@ params, inputs, outputs = defaults("single_axis_polynomial")
 # %%
 import numpy as np
 import sympy as sm
-from scipy.integrate import quad
 
-from mems_accel import forcing, single_axis
-from mems_accel.figures import plotting, style
+from mems_accel import fidelity, forcing, single_axis
 from mems_accel.derivation.single_axis import t as t_sym
+from mems_accel.figures import plotting, style
 from mems_accel.pipeline.results import sci, write_json
 
 p = params["single_axis"]
@@ -36,16 +35,19 @@ f2 = forcing.polynomial(A=p["A"])
 # %%
 names = (r"f_2", r"\dot f_2", r"\ddot f_2")
 exprs = [forcing.POLYNOMIAL.diff(t_sym, n) for n in range(3)]
-equations = {key: rf"{name}(t) = " + sm.latex(sm.factor(e))
-             for key, name, e in zip(("f2", "f2_dot", "f2_ddot"), names, exprs)}
+equations = {
+    key: rf"{name}(t) = " + sm.latex(sm.factor(e))
+    for key, name, e in zip(("f2", "f2_dot", "f2_ddot"), names, exprs)
+}
 for eq in equations.values():
     print(eq)
 
 # One panel per derivative: each has its own unit, so none can share another's y-axis.
 units = ("m", "m/s", r"m/s$^2$")
 fig, axes = style.figure(3, 1, figsize=(6.0, 4.6), sharex=True)
-for ax, color, values, name, unit in zip(axes, ("C0", "C1", "C2"),
-                                         (f2.f(t), f2.fdot(t), f2.fddot(t)), names, units):
+for ax, color, values, name, unit in zip(
+    axes, ("C0", "C1", "C2"), (f2.f(t), f2.fdot(t), f2.fddot(t)), names, units
+):
     ax.plot(t, values, color=color)
     ax.set_ylabel(f"${name}(t)$ [{unit}]")
     ax.locator_params(axis="y", nbins=4)
@@ -60,23 +62,25 @@ style.savefig(fig, outputs["polynomial_forcing"])
 # With $h(t)$ the response to a unit impulse, $q_1(t) = -\int_0^t h(t-s)\,\ddot f_2(s)\,ds$
 # for a start from rest.  The quadrature shares nothing with the integrator.
 
-# %%
-def duhamel(omega0, lam, times):
-    def impulse(s):
-        _, S, _, _ = single_axis._free_response(omega0, lam, np.asarray(s))
-        return np.exp(-lam * s) * S
 
-    return np.array([-quad(lambda s: impulse(tk - s) * f2.fddot(s), 0.0, tk,
-                           epsabs=1e-13, epsrel=1e-12, limit=400)[0] for tk in times])
+# %%
 
 
 check_idx = np.linspace(0, t.size - 1, 13).astype(int)[1:]
 pairs = [(omega0, lam) for omega0 in omega0s for lam in lams]
-runs = single_axis.simulate_many(omega0=[w for w, _ in pairs], lam=[v for _, v in pairs],
-                                 forcing=[f2] * len(pairs), t=t, rtol=p["rtol"], atol=p["atol"])
+runs = single_axis.simulate_many(
+    omega0=[w for w, _ in pairs],
+    lam=[v for _, v in pairs],
+    forcing=[f2] * len(pairs),
+    t=t,
+    rtol=p["rtol"],
+    atol=p["atol"],
+)
 solutions = dict(zip(pairs, runs))
-errors = [float(np.max(np.abs(q[check_idx] - duhamel(w, lam, t[check_idx]))))
-          for (w, lam), (q, _) in solutions.items()]
+errors = [
+    float(np.max(np.abs(q[check_idx] - fidelity.duhamel(w, lam, f2.fddot_scalar, t[check_idx]))))
+    for (w, lam), (q, _) in solutions.items()
+]
 max_error = max(errors)
 print(f"largest |solve_ivp - Duhamel| over {len(errors)} cases: {max_error:.2e}")
 assert max_error <= p["error_target"], f"numerical and Duhamel solutions differ by {max_error:.2e}"
@@ -111,23 +115,36 @@ numbers = {  # written with the fidelity numbers below
 # for each device, and, at fixed $\zeta$, the $\omega_0$ above which it stays within the target.
 
 # %%
-from mems_accel import fidelity
 
 t_fid = np.linspace(0.0, p["fidelity_t_end"], p["fidelity_n_t"])
 peak_errors = {(w, lam): fidelity.reading_error(w, lam, f2, t_fid) for w, lam in pairs}
-needed = {z: fidelity.omega0_for_error(z, f2, t_fid, target=p["fidelity_target"],
-                                       omega0_start=p["fidelity_omega0_start"])
-          for z in p["fidelity_zeta"]}
+needed = {
+    z: fidelity.omega0_for_error(
+        z, f2, t_fid, target=p["fidelity_target"], omega0_start=p["fidelity_omega0_start"]
+    )
+    for z in p["fidelity_zeta"]
+}
 fig, axes = plotting.grid(omega0s, lams)
 for i, omega0 in enumerate(omega0s):
     for j, lam in enumerate(lams):
         ax = axes[i, j]
         ax.plot(t_fid, f2.fddot(t_fid), color="0.4", lw=0.9, label=r"$\ddot f_2$")
-        ax.plot(t_fid, fidelity.reading(omega0, lam, f2, t_fid), color="C0", lw=0.9,
-                label=r"$-\omega_0^2 q_1$")
+        ax.plot(
+            t_fid,
+            fidelity.reading(omega0, lam, f2, t_fid),
+            color="C0",
+            lw=0.9,
+            label=r"$-\omega_0^2 q_1$",
+        )
         ax.set_xlim(0, 6)
-        ax.text(0.97, 0.05, f"{100 * peak_errors[omega0, lam]:.0f} %", transform=ax.transAxes,
-                ha="right", fontsize=7)
+        ax.text(
+            0.97,
+            0.05,
+            f"{100 * peak_errors[omega0, lam]:.0f} %",
+            transform=ax.transAxes,
+            ha="right",
+            fontsize=7,
+        )
 for ax in axes[-1, :]:
     ax.set_xlabel(r"$t$ [s]")  # the grid's defaults label a phase portrait
 for ax in axes[:, 0]:
@@ -137,21 +154,30 @@ fig.tight_layout()
 style.savefig(fig, outputs["polynomial_fidelity"])
 
 # %%
-fid_rows = "\n".join(f"| {z:g} | {w:.3g} | {lam:.3g} |" for z, w, lam in
-                     ((z, w, z * w) for z, w in needed.items()))
-fid_table = (f"| $\\zeta$ | $\\omega_0$ for {100 * p['fidelity_target']:g} % [rad/s] "
-             "| $\\lambda$ [1/s] |\n|---:|---:|---:|\n" + fid_rows)
-dev_rows = "\n".join(f"| {w:g} | {lam:g} | {lam / w:.3g} | {100 * e:.1f} % |"
-                     for (w, lam), e in peak_errors.items())
-dev_table = ("| $\\omega_0$ [rad/s] | $\\lambda$ [1/s] | $\\zeta$ | peak error |\n"
-             "|---:|---:|---:|---:|\n" + dev_rows)
+fid_rows = "\n".join(
+    f"| {z:g} | {w:.3g} | {lam:.3g} |" for z, w, lam in ((z, w, z * w) for z, w in needed.items())
+)
+fid_table = (
+    f"| $\\zeta$ | $\\omega_0$ for {100 * p['fidelity_target']:g} % [rad/s] "
+    "| $\\lambda$ [1/s] |\n|---:|---:|---:|\n" + fid_rows
+)
+dev_rows = "\n".join(
+    f"| {w:g} | {lam:g} | {lam / w:.3g} | {100 * e:.1f} % |" for (w, lam), e in peak_errors.items()
+)
+dev_table = (
+    "| $\\omega_0$ [rad/s] | $\\lambda$ [1/s] | $\\zeta$ | peak error |\n"
+    "|---:|---:|---:|---:|\n" + dev_rows
+)
 print(dev_table + "\n\n" + fid_table)
 write_json(outputs["tables"], {"fidelity_devices": dev_table, "fidelity_omega0": fid_table})
-write_json(outputs["numbers"], {
-    **numbers,
-    "fidelity_target": f"{100 * p['fidelity_target']:g} %",
-    "fidelity_t_end": f"{p['fidelity_t_end']:g}",
-    "fidelity_error_min": f"{100 * min(peak_errors.values()):.1f} %",
-    "fidelity_error_max": f"{100 * max(peak_errors.values()):.1f} %",
-    **{f"fidelity_omega0_zeta_{z:g}".replace(".", "_"): f"{w:.3g}" for z, w in needed.items()},
-})
+write_json(
+    outputs["numbers"],
+    {
+        **numbers,
+        "fidelity_target": f"{100 * p['fidelity_target']:g} %",
+        "fidelity_t_end": f"{p['fidelity_t_end']:g}",
+        "fidelity_error_min": f"{100 * min(peak_errors.values()):.1f} %",
+        "fidelity_error_max": f"{100 * max(peak_errors.values()):.1f} %",
+        **{f"fidelity_omega0_zeta_{z:g}".replace(".", "_"): f"{w:.3g}" for z, w in needed.items()},
+    },
+)

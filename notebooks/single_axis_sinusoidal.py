@@ -39,18 +39,34 @@ def forcing_frequency(case, omega0, lam):
 # ## Analytic against numerical solution
 
 # %%
-cases = [(omega0, lam, case, forcing_frequency(case, omega0, lam))
-         for omega0 in omega0s for lam in lams for case in p["gamma_cases"]]
+cases = [
+    (omega0, lam, case, forcing_frequency(case, omega0, lam))
+    for omega0 in omega0s
+    for lam in lams
+    for case in p["gamma_cases"]
+]
 cases = [c for c in cases if c[3] is not None]  # no resonance: nothing to drive at
 numerical = single_axis.simulate_many(
-    omega0=[c[0] for c in cases], lam=[c[1] for c in cases], t=t, rtol=p["rtol"], atol=p["atol"],
-    forcing=[forcing.sinusoidal(F=p["F"], gamma=c[3]) for c in cases])
+    omega0=[c[0] for c in cases],
+    lam=[c[1] for c in cases],
+    t=t,
+    rtol=p["rtol"],
+    atol=p["atol"],
+    forcing=[forcing.sinusoidal(F=p["F"], gamma=c[3]) for c in cases],
+)
 rows = []
 for (omega0, lam, case, gamma), (qn, qdn) in zip(cases, numerical):
     q, qd = single_axis.response(omega0=omega0, lam=lam, gamma=gamma, t=t, F=p["F"])
-    rows.append({"omega0": omega0, "lam": lam, "case": str(case), "gamma": gamma,
-                 "error_q": float(np.max(np.abs(q - qn))),
-                 "error_qdot": float(np.max(np.abs(qd - qdn)))})
+    rows.append(
+        {
+            "omega0": omega0,
+            "lam": lam,
+            "case": str(case),
+            "gamma": gamma,
+            "error_q": float(np.max(np.abs(q - qn))),
+            "error_qdot": float(np.max(np.abs(qd - qdn))),
+        }
+    )
 max_error = max(max(r["error_q"], r["error_qdot"]) for r in rows)
 print(f"{len(rows)} cases, largest |analytic - numerical| = {max_error:.2e}")
 assert max_error <= p["error_target"], f"analytic and numerical solutions differ by {max_error:.2e}"
@@ -96,6 +112,7 @@ style.savefig(fig, outputs["phase_portraits_sinusoidal"])
 # logarithmic, with points added across each peak (width of order $\lambda$) so that it is
 # resolved at any grid size.
 
+
 # %%
 def amplitude_grid(omega0, lam):
     """γ [rad/s], logarithmic from ω₀/100, refined around the resonance γ₃ (or None)."""
@@ -112,8 +129,12 @@ fig, axes = style.figure(1, len(omega0s), figsize=(7.2, 2.9), squeeze=False)
 for ax, omega0 in zip(axes[0], omega0s):
     for color, lam in zip(plotting.CASE_COLORS, lams):
         gamma, g3 = amplitude_grid(omega0, lam)
-        ax.loglog(gamma, single_axis.amplitude(omega0, lam, gamma, F=p["F"]), color=color,
-                  label=rf"$\lambda={lam:g}\,\mathrm{{s^{{-1}}}}$")
+        ax.loglog(
+            gamma,
+            single_axis.amplitude(omega0, lam, gamma, F=p["F"]),
+            color=color,
+            label=rf"$\lambda={lam:g}\,\mathrm{{s^{{-1}}}}$",
+        )
         if g3 is not None and g3 <= gamma[-1]:
             peak = single_axis.amplitude(omega0, lam, g3, F=p["F"])
             ax.plot([g3], [peak], "o", color=color, ms=4)
@@ -128,16 +149,21 @@ style.savefig(fig, outputs["steady_state_amplitude"])
 
 # %%
 combos = ", ".join(rf"$(\omega_0, \lambda) = ({w:g}, {lam:g})$" for w, lam in no_resonance)
-write_json(outputs["numbers"], {
-    "max_error": f"${sci(max_error)}$",
-    "error_target": f"${sci(p['error_target'], 1)}$",
-    "n_cases": str(len(rows)),
-    "k_list": ", ".join(f"{k:g}" for k in p["k"]), "lam_list": ", ".join(f"{v:g}" for v in lams),
-    "omega0_list": ", ".join(f"{w:g}" for w in omega0s), "m": f"{p['m']:g}",
-    "t_span": f"$t \\in [0, {p['t_end_over_pi']:g}\\pi]$",
-    "n_combinations": str(len(omega0s) * len(lams)),
-    "n_no_resonance": str(len(no_resonance)),
-    "no_resonance": combos or "none",
-    "rtol": f"${sci(p['rtol'], 1)}$",
-    "atol": f"${sci(p['atol'], 1)}$",
-})
+write_json(
+    outputs["numbers"],
+    {
+        "max_error": f"${sci(max_error)}$",
+        "error_target": f"${sci(p['error_target'], 1)}$",
+        "n_cases": str(len(rows)),
+        "k_list": ", ".join(f"{k:g}" for k in p["k"]),
+        "lam_list": ", ".join(f"{v:g}" for v in lams),
+        "omega0_list": ", ".join(f"{w:g}" for w in omega0s),
+        "m": f"{p['m']:g}",
+        "t_span": f"$t \\in [0, {p['t_end_over_pi']:g}\\pi]$",
+        "n_combinations": str(len(omega0s) * len(lams)),
+        "n_no_resonance": str(len(no_resonance)),
+        "no_resonance": combos or "none",
+        "rtol": f"${sci(p['rtol'], 1)}$",
+        "atol": f"${sci(p['atol'], 1)}$",
+    },
+)

@@ -49,8 +49,13 @@ assert limit_error <= spec["linear_limit_rtol"], (limit_error, spec["linear_limi
 # %%
 fig, (ax_z, ax_f) = style.figure(1, 2, figsize=(7.2, 3.2))
 zeta = np.linspace(0.01, 1.2, 400)
-ax_z.plot(zeta, linearity.gamma_max_exact(1.0, zeta, spec["E"]), color="0.4", lw=1.0,
-          label="single axis, exact")
+ax_z.plot(
+    zeta,
+    linearity.gamma_max_exact(1.0, zeta, spec["E"]),
+    color="0.4",
+    lw=1.0,
+    label="single axis, exact",
+)
 drives = sorted({p["F"] for p in points})
 colors = {F: f"C{i % 10}" for i, F in enumerate(drives)}
 for p in physical:
@@ -66,14 +71,28 @@ ax_z.set_xlabel(r"$\zeta = c/(m\,\omega_t)$ [1]")
 ax_z.set_ylabel(r"$\gamma_\mathrm{max}/\omega_t$ [1]")
 ax_z.legend(fontsize=6)
 for i, zeta_value in enumerate(sorted({round(p["zeta"], 12) for p in points})):
-    here = sorted((p for p in points if round(p["zeta"], 12) == zeta_value and
-                   p["relative_difference"]), key=lambda p: p["F"])
+    here = sorted(
+        (p for p in points if round(p["zeta"], 12) == zeta_value and p["relative_difference"]),
+        key=lambda p: p["F"],
+    )
     ok = [p for p in here if p["physical"]]
-    ax_f.loglog([p["F_over_h"] for p in ok], [abs(p["relative_difference"]) for p in ok],
-                "o-", color=f"C{i}", ms=4, lw=0.9, label=rf"$\zeta = {zeta_value:.3g}$")
+    ax_f.loglog(
+        [p["F_over_h"] for p in ok],
+        [abs(p["relative_difference"]) for p in ok],
+        "o-",
+        color=f"C{i}",
+        ms=4,
+        lw=0.9,
+        label=rf"$\zeta = {zeta_value:.3g}$",
+    )
     bad = [p for p in here if not p["physical"]]
-    ax_f.loglog([p["F_over_h"] for p in bad], [abs(p["relative_difference"]) for p in bad],
-                "x", color=f"C{i}", ms=7)
+    ax_f.loglog(
+        [p["F_over_h"] for p in bad],
+        [abs(p["relative_difference"]) for p in bad],
+        "x",
+        color=f"C{i}",
+        ms=7,
+    )
 ax_f.axhline(spec["linear_limit_rtol"], color="0.5", ls=":", lw=0.9, label="linear-limit check")
 ax_f.set_xlabel(r"drive $F/h$ [1]")
 ax_f.set_ylabel(r"$|\gamma_\mathrm{max}/\gamma_\mathrm{max,\,single} - 1|$ [1]")
@@ -92,13 +111,28 @@ def difference(p):
 
 
 grid_table = markdown_table(
-    [Column("$k$", "N/m", significant(3)), Column("$c$", "N s/m", significant(3)),
-     Column("$\\zeta$", "", decimals(3)), Column("$F/h$", "", significant(1)),
-     Column("dual-axis $\\gamma_\\mathrm{max}$", "rad/s", significant(4)),
-     Column("single-axis $\\gamma_\\mathrm{max}$", "rad/s", significant(4)),
-     Column("difference", "", text)],
-    [(p["k"], p["c"], p["zeta"], p["F_over_h"], p["gamma_max_dual"], p["gamma_max_single"],
-      difference(p)) for p in sorted(points, key=lambda p: (p["k"], p["c"], p["F"]))])
+    [
+        Column("$k$", "N/m", significant(3)),
+        Column("$c$", "N s/m", significant(3)),
+        Column("$\\zeta$", "", decimals(3)),
+        Column("$F/h$", "", significant(1)),
+        Column("dual-axis $\\gamma_\\mathrm{max}$", "rad/s", significant(4)),
+        Column("single-axis $\\gamma_\\mathrm{max}$", "rad/s", significant(4)),
+        Column("difference", "", text),
+    ],
+    [
+        (
+            p["k"],
+            p["c"],
+            p["zeta"],
+            p["F_over_h"],
+            p["gamma_max_dual"],
+            p["gamma_max_single"],
+            difference(p),
+        )
+        for p in sorted(points, key=lambda p: (p["k"], p["c"], p["F"]))
+    ],
+)
 write_json(outputs["tables"], {"grid": grid_table})
 
 # %%
@@ -106,20 +140,35 @@ F_max = max(p["F"] for p in points)
 widest = max(physical, key=lambda p: abs(p["relative_difference"]))  # the largest device effect
 zetas = {round(p["zeta"], 12) for p in points}
 diffs = [abs(p["relative_difference"]) for p in physical]  # device results only
-write_json(outputs["numbers"], {
-    "min_difference": f"{100 * min(diffs):.2f} %", "max_difference": f"{100 * max(diffs):.1f} %",
-    "n_points": str(len(points)), "n_physical": str(len(physical)), "n_broken": str(len(broken)),
-    "n_zeta": str(len(zetas)), "n_drives": str(len(drives)), "E": f"{spec['E']:g}",
-    "F_min_over_h": f"{F_min / spec['h']:g}", "F_max_over_h": f"{F_max / spec['h']:g}",
-    "linear_limit_error": f"${sci(limit_error)}$",
-    "linear_limit_rtol": f"${sci(spec['linear_limit_rtol'], 1)}$",
-    "largest_physical_F_over_h": f"{widest['F_over_h']:g}",
-    "largest_physical_difference": f"{100 * widest['relative_difference']:+.1f} %",
-    "largest_physical_zeta": f"{widest['zeta']:.3f}",
-    "broken_points": ", ".join(f"($\\zeta = {p['zeta']:.3f}$, $F/h = {p['F_over_h']:g}$)"
-                               for p in broken) or "none",
-    "broken_differences": ", ".join(f"{100 * p['relative_difference']:+.1f} %" for p in broken
-                                    if p["relative_difference"] is not None) or "none",
-    "max_rotation_broken": f"{max((p['max_rotation'] for p in broken), default=0.0):.2f}",
-    "size": spec["size"],
-})
+write_json(
+    outputs["numbers"],
+    {
+        "min_difference": f"{100 * min(diffs):.2f} %",
+        "max_difference": f"{100 * max(diffs):.1f} %",
+        "n_points": str(len(points)),
+        "n_physical": str(len(physical)),
+        "n_broken": str(len(broken)),
+        "n_zeta": str(len(zetas)),
+        "n_drives": str(len(drives)),
+        "E": f"{spec['E']:g}",
+        "F_min_over_h": f"{F_min / spec['h']:g}",
+        "F_max_over_h": f"{F_max / spec['h']:g}",
+        "linear_limit_error": f"${sci(limit_error)}$",
+        "linear_limit_rtol": f"${sci(spec['linear_limit_rtol'], 1)}$",
+        "largest_physical_F_over_h": f"{widest['F_over_h']:g}",
+        "largest_physical_difference": f"{100 * widest['relative_difference']:+.1f} %",
+        "largest_physical_zeta": f"{widest['zeta']:.3f}",
+        "broken_points": ", ".join(
+            f"($\\zeta = {p['zeta']:.3f}$, $F/h = {p['F_over_h']:g}$)" for p in broken
+        )
+        or "none",
+        "broken_differences": ", ".join(
+            f"{100 * p['relative_difference']:+.1f} %"
+            for p in broken
+            if p["relative_difference"] is not None
+        )
+        or "none",
+        "max_rotation_broken": f"{max((p['max_rotation'] for p in broken), default=0.0):.2f}",
+        "size": spec["size"],
+    },
+)

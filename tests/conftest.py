@@ -34,8 +34,14 @@ LOOPBACK_PROXY = "http://127.0.0.1:9"  # the discard port: nothing listens, noth
 
 def run(cmd, cwd=ROOT, env=None, timeout=600):
     """Run `cmd` in `env` (default: this process's environment); return it with text output."""
-    return subprocess.run(cmd, cwd=cwd, capture_output=True, text=True, timeout=timeout,
-                          env=os.environ if env is None else env)
+    return subprocess.run(
+        cmd,
+        cwd=cwd,
+        capture_output=True,
+        text=True,
+        timeout=timeout,
+        env=os.environ if env is None else env,
+    )
 
 
 def workflow(folder, *args, snakefile=ROOT / "Snakefile", config=TINY, env=None, timeout=600):
@@ -55,8 +61,11 @@ def scheduled(proc):
     if "Job stats:" not in out:
         return set()
     table = out.split("Job stats:")[1].split("total")[0]
-    return {line.split()[0] for line in table.splitlines()
-            if line.strip() and not line.startswith(("job", "-"))}
+    return {
+        line.split()[0]
+        for line in table.splitlines()
+        if line.strip() and not line.startswith(("job", "-"))
+    }
 
 
 class ForkedSnakemake:
@@ -100,8 +109,17 @@ class ForkedSnakemake:
 def offline(cmd, env):
     """`cmd` and `env` so that no network is reachable: a loopback proxy, and, where the
     system allows it, an empty network namespace (``unshare -rn``)."""
-    proxies = {k: LOOPBACK_PROXY for k in ("http_proxy", "https_proxy", "all_proxy",
-                                            "HTTP_PROXY", "HTTPS_PROXY", "ALL_PROXY")}
+    proxies = {
+        k: LOOPBACK_PROXY
+        for k in (
+            "http_proxy",
+            "https_proxy",
+            "all_proxy",
+            "HTTP_PROXY",
+            "HTTPS_PROXY",
+            "ALL_PROXY",
+        )
+    }
     env = {**env, **proxies, "no_proxy": "", "NO_PROXY": ""}
     unshare = shutil.which("unshare")
     if unshare and subprocess.run([unshare, "-rn", "true"], capture_output=True).returncode == 0:
@@ -193,6 +211,7 @@ class _Background(threading.Thread):
 
 def pytest_collection_modifyitems(session, config, items):
     """Run the tests that need no shared build first, and start the builds that are needed."""
+
     def needs(item):
         return [f for f in BUILD_FIXTURES if f in getattr(item, "fixturenames", ())]
 
@@ -250,8 +269,9 @@ def kill_midway(cmd, root, env):
     """Start the build `cmd` in `root`, kill it with SIGKILL once a job writes results."""
     log_path = Path(root).parent / "killed.log"
     with log_path.open("w") as log:
-        build = subprocess.Popen(cmd, cwd=root, env=env, stdout=log, stderr=subprocess.STDOUT,
-                                 start_new_session=True)
+        build = subprocess.Popen(
+            cmd, cwd=root, env=env, stdout=log, stderr=subprocess.STDOUT, start_new_session=True
+        )
         try:
             deadline = time.monotonic() + 300
             while not list((Path(root) / "results").rglob("*.json")) and build.poll() is None:
@@ -265,15 +285,21 @@ def kill_midway(cmd, root, env):
             build.wait()
     # The notebook kernels run in sessions of their own; they notice the dead runner and exit.
     deadline = time.monotonic() + 30
-    while (alive := [p for p in processes_in(root) if p != os.getpid()]) and time.monotonic() < deadline:
+    while (
+        alive := [p for p in processes_in(root) if p != os.getpid()]
+    ) and time.monotonic() < deadline:
         time.sleep(0.2)
     for pid in alive:
         try:
             os.kill(pid, signal.SIGKILL)
         except ProcessLookupError:
             pass
-    return Kill(alive, list((Path(root) / ".snakemake" / "incomplete").glob("*")),
-                (Path(root) / paths.REPORT_PDF).exists(), log_path.read_text())
+    return Kill(
+        alive,
+        list((Path(root) / ".snakemake" / "incomplete").glob("*")),
+        (Path(root) / paths.REPORT_PDF).exists(),
+        log_path.read_text(),
+    )
 
 
 def png_chunks(path):
@@ -282,16 +308,18 @@ def png_chunks(path):
     assert data[:8] == b"\x89PNG\r\n\x1a\n", f"{path} is not a PNG"
     chunks, pos = [], 8
     while pos < len(data):
-        length, kind = struct.unpack(">I4s", data[pos:pos + 8])
-        body = data[pos + 8:pos + 8 + length]
-        (crc,) = struct.unpack(">I", data[pos + 8 + length:pos + 12 + length])
+        length, kind = struct.unpack(">I4s", data[pos : pos + 8])
+        body = data[pos + 8 : pos + 8 + length]
+        (crc,) = struct.unpack(">I", data[pos + 8 + length : pos + 12 + length])
         assert zlib.crc32(kind + body) == crc, f"{path}: bad CRC in chunk {kind!r}"
         chunks.append(kind.decode("ascii"))
         pos += 12 + length
     return chunks
 
 
-PDF_DATES = re.compile(rb"/(CreationDate|ModDate)\b|xmp:(CreateDate|ModifyDate|MetadataDate)|D:\d{8}")
+PDF_DATES = re.compile(
+    rb"/(CreationDate|ModDate)\b|xmp:(CreateDate|ModifyDate|MetadataDate)|D:\d{8}"
+)
 
 
 def assert_no_run_specific_data(root, forbidden=()):
@@ -303,7 +331,9 @@ def assert_no_run_specific_data(root, forbidden=()):
             assert str(text).encode() not in data, f"{name} contains the path {text}"
         if path.suffix == ".png":
             chunks = png_chunks(path)
-            assert not {"tEXt", "zTXt", "iTXt", "tIME"} & set(chunks), f"{name} has metadata: {chunks}"
+            assert not {"tEXt", "zTXt", "iTXt", "tIME"} & set(chunks), (
+                f"{name} has metadata: {chunks}"
+            )
         elif path.suffix == ".pdf":
             assert not (m := PDF_DATES.search(data)), f"{name} has a date: {m[0] if m else ''}"
 
@@ -312,5 +342,8 @@ TEMPORARY = ".*.tmp*"  # what an atomic write leaves if killed mid-write
 
 
 def leftovers(root):
-    return sorted(str(p.relative_to(root)) for d in ("figures", "paper", "results")
-                  for p in (Path(root) / d).rglob(TEMPORARY))
+    return sorted(
+        str(p.relative_to(root))
+        for d in ("figures", "paper", "results")
+        for p in (Path(root) / d).rglob(TEMPORARY)
+    )

@@ -16,8 +16,10 @@ def test_sweep_points_run_in_batches_through_the_cluster_executor(tiny_build, tm
     numeric = "results/dual_axis_derivation/numeric.json"
     (build / numeric).parent.mkdir(parents=True)
     shutil.copy2(tiny_build.root / numeric, build / numeric)  # the sweep's only input
-    targets = sorted(p.relative_to(tiny_build.root).as_posix()
-                     for p in (tiny_build.root / "results/sweep/points").glob("*.json"))
+    targets = sorted(
+        p.relative_to(tiny_build.root).as_posix()
+        for p in (tiny_build.root / "results/sweep/points").glob("*.json")
+    )
     assert len(targets) >= BATCH  # otherwise batching would not show
     profile = ROOT / "profiles" / "cluster-local"
     proc = workflow(build, "--profile", str(profile), *targets, timeout=300)

@@ -16,7 +16,11 @@ def test_saved_code_reproduces_the_generated_functions(tmp_path):
     rng = np.random.default_rng(7)
     p = [9.0, 10.0, 11.0, 12.0, 1.3, 1.1, 0.3, 0.2]
     for _ in range(10):
-        q, u, r = rng.normal(size=3).tolist(), rng.normal(size=3).tolist(), rng.normal(size=9).tolist()
+        q, u, r = (
+            rng.normal(size=3).tolist(),
+            rng.normal(size=3).tolist(),
+            rng.normal(size=9).tolist(),
+        )
         assert loaded.forcing(q, u, r, p) == fresh.forcing(q, u, r, p)
         assert np.array_equal(loaded.mass_matrix(q, p), fresh.mass_matrix(q, p))
         assert np.array_equal(loaded.lengths(q, r, p), fresh.lengths(q, r, p))

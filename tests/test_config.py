@@ -3,7 +3,6 @@
 import copy
 
 import pytest
-import yaml
 
 from conftest import ROOT
 from mems_accel.pipeline import config, paths
@@ -86,7 +85,9 @@ def test_schema_gives_every_key_a_type_description_and_default():
         for name, sub in schema.get("properties", {}).items():
             here = f"{where}.{name}".lstrip(".")
             assert "description" in sub and "default" in sub, here
-            assert "type" in sub or "oneOf" in sub.get("items", {}) or "type" in sub.get("items", {}), here
+            assert (
+                "type" in sub or "oneOf" in sub.get("items", {}) or "type" in sub.get("items", {})
+            ), here
             walk(sub, here)
 
     walk(SCHEMA, "")
@@ -142,11 +143,15 @@ def test_sweep_switch_enlarges_the_grid():
     from mems_accel.pipeline import paths
 
     cfg = validate(config.merge(default(), {"sweep": {"size": "large"}}))
-    assert len(paths.sweep_grid(cfg["sweep"])) > len(paths.sweep_grid(config.load(ROOT / paths.CONFIG, SCHEMA)["sweep"]))
+    assert len(paths.sweep_grid(cfg["sweep"])) > len(
+        paths.sweep_grid(config.load(ROOT / paths.CONFIG, SCHEMA)["sweep"])
+    )
 
 
 def test_command_line_text_is_read_as_data_not_code():
-    assert config.typed({"a": {"b": "-1", "c": "2.0e-9", "d": "large"}}) == {"a": {"b": -1, "c": 2e-9, "d": "large"}}
+    assert config.typed({"a": {"b": "-1", "c": "2.0e-9", "d": "large"}}) == {
+        "a": {"b": -1, "c": 2e-9, "d": "large"}
+    }
     assert config.typed({"x": "__import__('os')"}) == {"x": "__import__('os')"}
 
 
@@ -184,8 +189,15 @@ def test_a_missing_file_is_one_line(tmp_path):
     assert str(err.value) == f"config file {tmp_path / 'absent.yaml'} does not exist"
 
 
-@pytest.mark.parametrize("k,bound", [(0.0, "> 0"), (-2.0, "> 0"), ([10.0, 10.0, 0.0, 10.0], "> 0"),
-                                     ([10.0, 10.0], "at least 4 items")])
+@pytest.mark.parametrize(
+    "k,bound",
+    [
+        (0.0, "> 0"),
+        (-2.0, "> 0"),
+        ([10.0, 10.0, 0.0, 10.0], "> 0"),
+        ([10.0, 10.0], "at least 4 items"),
+    ],
+)
 def test_a_spring_constant_names_its_key_and_bound(k, bound):
     with pytest.raises(config.ConfigError) as err:
         validate(with_value("dual_axis.k", k))

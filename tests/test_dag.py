@@ -37,16 +37,60 @@ def test_normalised_text_does_not_depend_on_edge_order():
 # --- the layered drawing: computed from the layout, not looked at ---------------------------
 
 # The workflow's own rule graph (16 rules, one of them reached by paths of three lengths).
-WORKFLOW = ("digraph snakemake_dag {\n" + "".join(
-    f'\t{i}[label = "{name}", color = "0 0 0", style="rounded"];\n' for i, name in enumerate((
-        "all", "report", "single_axis_derivation", "single_axis_sinusoidal",
-        "single_axis_polynomial", "linearity", "dual_axis_derivation", "dual_axis_simulation",
-        "dual_axis_animation", "realistic", "errata", "workflow_graph", "rulegraph", "sweep",
-        "sweep_point", "schematics")))
-    + "".join(f"\t{a} -> {b}\n" for a, b in (
-        (1, 0), (10, 1), (11, 1), (12, 11), (13, 1), (14, 13), (15, 1), (2, 1), (2, 10),
-        (3, 1), (3, 10), (4, 1), (5, 1), (5, 10), (6, 1), (6, 10), (6, 14), (6, 7), (6, 8),
-        (7, 1), (8, 1), (9, 1))) + "}\n")
+WORKFLOW = (
+    "digraph snakemake_dag {\n"
+    + "".join(
+        f'\t{i}[label = "{name}", color = "0 0 0", style="rounded"];\n'
+        for i, name in enumerate(
+            (
+                "all",
+                "report",
+                "single_axis_derivation",
+                "single_axis_sinusoidal",
+                "single_axis_polynomial",
+                "linearity",
+                "dual_axis_derivation",
+                "dual_axis_simulation",
+                "dual_axis_animation",
+                "realistic",
+                "errata",
+                "workflow_graph",
+                "rulegraph",
+                "sweep",
+                "sweep_point",
+                "schematics",
+            )
+        )
+    )
+    + "".join(
+        f"\t{a} -> {b}\n"
+        for a, b in (
+            (1, 0),
+            (10, 1),
+            (11, 1),
+            (12, 11),
+            (13, 1),
+            (14, 13),
+            (15, 1),
+            (2, 1),
+            (2, 10),
+            (3, 1),
+            (3, 10),
+            (4, 1),
+            (5, 1),
+            (5, 10),
+            (6, 1),
+            (6, 10),
+            (6, 14),
+            (6, 7),
+            (6, 8),
+            (7, 1),
+            (8, 1),
+            (9, 1),
+        )
+    )
+    + "}\n"
+)
 
 
 def random_dag(rng, n=14, p=0.25):
@@ -108,7 +152,8 @@ def assert_well_drawn(nodes, edges):
         for p0, p1 in zip(path[:-1], path[1:]):
             for n, c in drawn.centre.items():  # own ends included: an edge only touches them
                 assert not enters_box(p0, p1, c, drawn.box), (
-                    f"edge {nodes[a]} -> {nodes[b]} passes through {nodes[n]}")
+                    f"edge {nodes[a]} -> {nodes[b]} passes through {nodes[n]}"
+                )
     return drawn
 
 

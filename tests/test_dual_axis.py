@@ -368,8 +368,7 @@ def test_power_law_recovers_a_known_law():
 
 
 def test_rotational_cubic_stiffness_matches_the_torque():
-    from mems_accel import device
-    from mems_accel import dual_axis_analysis
+    from mems_accel import device, dual_axis_analysis
 
     q3 = 1e-2
     acc = dual_axis.numpy_rhs(

@@ -27,8 +27,14 @@ def _clone(dest, restyle=False):
 
 
 def _build(root, env):
-    return subprocess.Popen([*SNAKEMAKE, "--cores", "1", FIGURE], cwd=root, env=env,
-                            stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
+    return subprocess.Popen(
+        [*SNAKEMAKE, "--cores", "1", FIGURE],
+        cwd=root,
+        env=env,
+        stdout=subprocess.PIPE,
+        stderr=subprocess.STDOUT,
+        text=True,
+    )
 
 
 @pytest.mark.slow
@@ -51,9 +57,22 @@ def test_two_clones_sharing_one_environment_build_independently(tmp_path):
 def test_a_non_editable_install_builds_a_checkout_with_the_checkouts_code(tmp_path):
     site = tmp_path / "site-packages"
     source = manifest.project_copy(tmp_path / "source", ROOT)  # setuptools writes build/ there
-    install = subprocess.run([sys.executable, "-m", "pip", "install", "--quiet", "--no-deps",
-                              "--no-build-isolation", "--target", str(site), str(source)],
-                             capture_output=True, text=True)
+    install = subprocess.run(
+        [
+            sys.executable,
+            "-m",
+            "pip",
+            "install",
+            "--quiet",
+            "--no-deps",
+            "--no-build-isolation",
+            "--target",
+            str(site),
+            str(source),
+        ],
+        capture_output=True,
+        text=True,
+    )
     assert install.returncode == 0, install.stderr[-3000:]
     assert (site / "mems_accel" / "figures" / "matplotlibrc").is_file()  # package data installed
     root = _clone(tmp_path / "clone", restyle=True)

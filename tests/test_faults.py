@@ -19,12 +19,20 @@ from mems_accel.pipeline.steps import STEPS
 def snapshot(root, exclude=()):
     """(mtime, sha256) of every built file: figures, paper/report.*, results."""
     root = Path(root)
-    files = [*(root / "figures").rglob("*"), *(root / "paper").glob("report.*"), *(root / "results").rglob("*")]
-    return {str(p.relative_to(root)): (p.stat().st_mtime_ns, hashlib.sha256(p.read_bytes()).hexdigest())
-            for p in files if p.is_file() and str(p.relative_to(root)) not in exclude}
+    files = [
+        *(root / "figures").rglob("*"),
+        *(root / "paper").glob("report.*"),
+        *(root / "results").rglob("*"),
+    ]
+    return {
+        str(p.relative_to(root)): (p.stat().st_mtime_ns, hashlib.sha256(p.read_bytes()).hexdigest())
+        for p in files
+        if p.is_file() and str(p.relative_to(root)) not in exclude
+    }
 
 
 # --- a build killed halfway ------------------------------------------------------------------
+
 
 @pytest.mark.slow
 def test_killed_build_is_finished_by_the_build_command(full_build):
@@ -40,6 +48,7 @@ def test_killed_build_is_finished_by_the_build_command(full_build):
 
 # --- a notebook that raises ------------------------------------------------------------------
 
+
 @pytest.mark.slow
 def test_failing_notebook_names_the_cell_and_leaves_no_output(tmp_path):
     root = manifest.project_copy(tmp_path / "project", ROOT)
@@ -53,7 +62,10 @@ def test_failing_notebook_names_the_cell_and_leaves_no_output(tmp_path):
     proc = workflow(root, str(step.html), snakefile=root / "Snakefile")
     out = proc.stdout + proc.stderr
     assert proc.returncode != 0
-    assert f"notebooks/{name}.py: code cell {cell} (line {line}) raised RuntimeError: injected failure" in out, out
+    assert (
+        f"notebooks/{name}.py: code cell {cell} (line {line}) raised RuntimeError: injected failure"
+        in out
+    ), out
     for rel in own:
         assert not (root / rel).exists(), f"{rel} was left behind by the failed job"
     assert not leftovers(root), leftovers(root)
@@ -61,6 +73,7 @@ def test_failing_notebook_names_the_cell_and_leaves_no_output(tmp_path):
 
 
 # --- a bad configuration -----------------------------------------------------------------------
+
 
 @pytest.mark.slow
 def test_bad_config_fails_before_any_job_and_touches_nothing(tiny_build, tmp_path):
@@ -76,6 +89,7 @@ def test_bad_config_fails_before_any_job_and_touches_nothing(tiny_build, tmp_pat
 
 
 # --- a failed integration ------------------------------------------------------------------------
+
 
 class _Failed:
     success, message, nfev = False, "Required step size is less than spacing between numbers.", 0
@@ -109,10 +123,13 @@ def test_dual_axis_integrator_failure_names_the_motion(monkeypatch, result):
 
 # --- no network ----------------------------------------------------------------------------------
 
-REMOTE = re.compile(r"""<(?:script|img|iframe|source)\b[^>]*\bsrc\s*=\s*["']?(?:https?:)?//"""
-                    r"""|<link\b[^>]*\bhref\s*=\s*["']?(?:https?:)?//"""
-                    r"""|url\(\s*["']?(?:https?:)?//|@import\s+["']?(?:https?:)?//"""
-                    r"""|fonts\.googleapis|cdn\.jsdelivr|cdnjs\.|unpkg\.com""", re.IGNORECASE)
+REMOTE = re.compile(
+    r"""<(?:script|img|iframe|source)\b[^>]*\bsrc\s*=\s*["']?(?:https?:)?//"""
+    r"""|<link\b[^>]*\bhref\s*=\s*["']?(?:https?:)?//"""
+    r"""|url\(\s*["']?(?:https?:)?//|@import\s+["']?(?:https?:)?//"""
+    r"""|fonts\.googleapis|cdn\.jsdelivr|cdnjs\.|unpkg\.com""",
+    re.IGNORECASE,
+)
 
 
 def _remote_resources(pages):
@@ -127,7 +144,9 @@ def test_committed_report_html_loads_nothing_from_the_network():
 def test_build_needs_no_network(full_build):
     """The shared build ran with a loopback proxy (and, where allowed, no network at all)."""
     print(f"offline build: {full_build.isolation}, {full_build.seconds:.0f} s")
-    pages = [full_build.root / "paper" / "report.html",
-             *(full_build.root / "results" / "notebooks").glob("*.html")]
+    pages = [
+        full_build.root / "paper" / "report.html",
+        *(full_build.root / "results" / "notebooks").glob("*.html"),
+    ]
     assert len(pages) == 1 + len(STEPS)
     assert not _remote_resources(pages)

@@ -23,21 +23,26 @@ MANIFEST_CLI = [sys.executable, "-m", "mems_accel.pipeline.manifest"]
 
 # --- fast: the manifest and the working tree ---------------------------------------------------
 
+
 def test_manifest_lists_exactly_the_workflow_figures_and_the_report():
     listed = manifest.read_manifest(paths.MANIFEST)
     assert sorted(listed) == manifest.expected_files(), (
         "figures/SHA256SUMS and the workflow disagree; after building and reviewing, run "
-        ".venv/bin/python -m mems_accel.pipeline.manifest accept")
+        ".venv/bin/python -m mems_accel.pipeline.manifest accept"
+    )
     assert "paper/report.pdf" in listed
     figures = [n for n in listed if n != "paper/report.pdf"]
     assert figures and all(n.startswith("figures/") for n in figures)
-    assert (ROOT / paths.MANIFEST).read_text() == manifest.format_manifest(listed), "not sorted sha256sum format"
+    assert (ROOT / paths.MANIFEST).read_text() == manifest.format_manifest(listed), (
+        "not sorted sha256sum format"
+    )
 
 
 def test_working_tree_matches_the_manifest():
     problems = manifest.compare(ROOT)
     assert not problems, "\n".join(map(str, problems)) + (
-        "\nrun `.venv/bin/python -m mems_accel.pipeline.manifest check` for diffs")
+        "\nrun `.venv/bin/python -m mems_accel.pipeline.manifest check` for diffs"
+    )
 
 
 def test_committed_figures_and_pdf_carry_no_dates_versions_or_paths():
@@ -46,12 +51,17 @@ def test_committed_figures_and_pdf_carry_no_dates_versions_or_paths():
 
 def test_expected_files_follow_the_steps():
     """The list is derived, not written down: every figure output of every step is in it."""
-    figures = {p.as_posix() for step in STEPS.values() for p in step.output.values()
-               if p.parts[0] == "figures"}
+    figures = {
+        p.as_posix()
+        for step in STEPS.values()
+        for p in step.output.values()
+        if p.parts[0] == "figures"
+    }
     assert figures | {"paper/report.pdf"} == set(manifest.expected_files())
 
 
 # --- the check and accept commands, on copies -------------------------------------------------
+
 
 def _tree(dest):
     """A project-like tree holding the figures, the PDF and a manifest of them, nothing else.
@@ -95,7 +105,11 @@ def _change_one_pixel(path):
 
 def _cli(repo, *args):
     """The manifest command run on the tree `repo` (named by the documented override)."""
-    env = {**manifest.env_for(repo), "PYTHONPATH": str(ROOT / "src"), paths.ROOT_VARIABLE: str(repo)}
+    env = {
+        **manifest.env_for(repo),
+        "PYTHONPATH": str(ROOT / "src"),
+        paths.ROOT_VARIABLE: str(repo),
+    }
     return run([*MANIFEST_CLI, *args], repo, env)
 
 
@@ -148,6 +162,7 @@ def test_missing_unlisted_and_leftover_files_fail_the_check(tmp_path):
 
 # --- slow: a clean rebuild elsewhere ------------------------------------------------------------
 
+
 @pytest.mark.slow
 def test_clean_rebuild_at_another_path_is_byte_identical(full_build):
     assert full_build.root.resolve() != ROOT.resolve()
@@ -160,7 +175,9 @@ def test_clean_rebuild_at_another_path_is_byte_identical(full_build):
 
 @pytest.mark.slow
 def test_rebuilt_files_carry_no_dates_or_paths(full_build):
-    assert_no_run_specific_data(full_build.root, forbidden=[full_build.root.resolve(), ROOT.resolve()])
+    assert_no_run_specific_data(
+        full_build.root, forbidden=[full_build.root.resolve(), ROOT.resolve()]
+    )
 
 
 @pytest.mark.slow
@@ -178,7 +195,10 @@ def test_accept_without_from_takes_the_working_tree_and_drops_stale_figures(tmp_
     (repo / "figures" / "renamed_away.png").write_bytes(b"\x89PNG\r\n\x1a\n")
     proc = _cli(repo, "check")
     assert proc.returncode == 1
-    assert f"DIFFERS: {figure}" in proc.stdout and "NOT IN MANIFEST: figures/renamed_away.png" in proc.stdout
+    assert (
+        f"DIFFERS: {figure}" in proc.stdout
+        and "NOT IN MANIFEST: figures/renamed_away.png" in proc.stdout
+    )
     proc = _cli(repo, "accept")
     assert proc.returncode == 0, proc.stderr
     assert "removed figures/renamed_away.png" in proc.stdout and f"accepted {figure}" in proc.stdout

@@ -7,8 +7,9 @@ import pytest
 from conftest import ROOT
 from mems_accel.pipeline import guard
 
-PAGE = "#set page(paper: \"a4\", margin: (x: {x}cm, y: {y}cm), numbering: \"1\")\n".format(
-    x=guard.PAGE_MARGINS_CM[0], y=guard.PAGE_MARGINS_CM[1])
+PAGE = '#set page(paper: "a4", margin: (x: {x}cm, y: {y}cm), numbering: "1")\n'.format(
+    x=guard.PAGE_MARGINS_CM[0], y=guard.PAGE_MARGINS_CM[1]
+)
 
 
 def pdf(body, tmp_path):
@@ -16,42 +17,49 @@ def pdf(body, tmp_path):
     import typst
 
     src = tmp_path / "doc.typ"
-    src.write_text(PAGE + "#set text(font: \"Libertinus Serif\", size: 10.5pt)\n" + body)
+    src.write_text(PAGE + '#set text(font: "Libertinus Serif", size: 10.5pt)\n' + body)
     return typst.compile(str(src), ignore_system_fonts=True)
 
 
-CLEAN = ("= Results\nThe amplitude $A(omega_0, lambda, gamma) = F gamma^2 / sqrt((omega_0^2 - "
-         "gamma^2)^2 + 4 lambda^2 gamma^2)$ is drawn by notebooks/single_axis_sinusoidal.py.\n\n"
-         "$ dot(q)_1 + q'_1 = sin(gamma t) $\n")
+CLEAN = (
+    "= Results\nThe amplitude $A(omega_0, lambda, gamma) = F gamma^2 / sqrt((omega_0^2 - "
+    "gamma^2)^2 + 4 lambda^2 gamma^2)$ is drawn by notebooks/single_axis_sinusoidal.py.\n\n"
+    "$ dot(q)_1 + q'_1 = sin(gamma t) $\n"
+)
 
 
 def test_a_clean_page_has_no_finding(tmp_path):
     assert guard.check_pdf(pdf(CLEAN, tmp_path)) == []
 
 
-@pytest.mark.parametrize("text,kind", [
-    ("for $k {1, 25}$ N/m", "dollar sign"),
-    (r"(\omega_0, \lambda) = (1, 2.5)", "backslash command"),
-    ("I = d**2*m/12", "Markdown emphasis"),
-    ("omega_0^2 = 2", "caret"),
-    ("lim_{x} r = 0", "TeX subscript"),
-    ("so r - 1 -> 0", "ASCII arrow"),
-    ("when a <= b", "ASCII comparison"),
-    ("bounded by sqrt(E)", "code function"),
-    ("Im((w^2)+2i)", "code function"),
-    ("the limit is large for lambda", "spelled-out Greek letter"),
-    ("and omega0 too", "spelled-out Greek letter"),
-    ("check eom_without_fdot2 holds", "code identifier"),
-    ("see single_axis.resonance() here", "dotted code path"),
-    ("see mems_accel.linearity.errata here", "dotted code path"),
-])
+@pytest.mark.parametrize(
+    "text,kind",
+    [
+        ("for $k {1, 25}$ N/m", "dollar sign"),
+        (r"(\omega_0, \lambda) = (1, 2.5)", "backslash command"),
+        ("I = d**2*m/12", "Markdown emphasis"),
+        ("omega_0^2 = 2", "caret"),
+        ("lim_{x} r = 0", "TeX subscript"),
+        ("so r - 1 -> 0", "ASCII arrow"),
+        ("when a <= b", "ASCII comparison"),
+        ("bounded by sqrt(E)", "code function"),
+        ("Im((w^2)+2i)", "code function"),
+        ("the limit is large for lambda", "spelled-out Greek letter"),
+        ("and omega0 too", "spelled-out Greek letter"),
+        ("check eom_without_fdot2 holds", "code identifier"),
+        ("see single_axis.resonance() here", "dotted code path"),
+        ("see mems_accel.linearity.errata here", "dotted code path"),
+    ],
+)
 def test_each_text_rule_catches_its_leak(text, kind):
     assert kind in {f.kind for f in guard.text_findings(text, "test")}
 
 
 def test_file_names_and_addresses_are_not_code():
-    text = ("Drawn by notebooks/single_axis_sinusoidal.py into figures/dual_axis_animation.gif; "
-            "see https://example.org/a_b and doi:10.1000/x_y.")
+    text = (
+        "Drawn by notebooks/single_axis_sinusoidal.py into figures/dual_axis_animation.gif; "
+        "see https://example.org/a_b and doi:10.1000/x_y."
+    )
     assert guard.text_findings(text, "test") == []
 
 
@@ -89,8 +97,10 @@ def test_words_side_by_side_are_not_overprinted(tmp_path):
 
 
 def test_html_text_skips_typeset_math_and_reads_alt_text():
-    page = ('<p>See <math><annotation encoding="application/x-tex">\\omega_0</annotation></math>'
-            ' here.</p><img alt="plain $x$ alt"><style>a_b {}</style>')
+    page = (
+        '<p>See <math><annotation encoding="application/x-tex">\\omega_0</annotation></math>'
+        ' here.</p><img alt="plain $x$ alt"><style>a_b {}</style>'
+    )
     text = guard.html_text(page)
     assert "omega" not in text and "a_b" not in text and "plain $x$ alt" in text
     with pytest.raises(guard.GuardError, match="dollar sign"):

@@ -5,8 +5,7 @@ import numpy as np
 import pytest
 import sympy as sm
 
-from mems_accel import linearity
-from mems_accel import linearity_analysis
+from mems_accel import linearity, linearity_analysis
 from mems_accel.derivation import linearity as lin
 
 E_VALUES = [0.001, 0.01, 0.05, 0.1, 0.3, 0.7]
@@ -251,8 +250,8 @@ def test_symbolic_checks():
 
 def test_series_coefficients_by_binomial_expansion():
     # r = (1 + u)^(-1/2) = 1 − u/2 + 3u²/8 − …, with u = b γ² + γ⁴/ω0⁴, b = (4λ² − 2ω0²)/ω0⁴.
-    w, l = lin.omega0, lin.lam
-    b = (4 * l**2 - 2 * w**2) / w**4
+    w, lam = lin.omega0, lin.lam
+    b = (4 * lam**2 - 2 * w**2) / w**4
     coef = lin.series_coefficients()
     assert sm.simplify(coef[2] - (-b / 2)) == 0
     assert sm.simplify(coef[4] - (-1 / (2 * w**4) + 3 * b**2 / 8)) == 0

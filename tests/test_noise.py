@@ -7,8 +7,9 @@ from scipy.constants import Boltzmann
 from mems_accel import noise
 
 
-@pytest.mark.parametrize("m,omega0,Q,T", [(1e-9, 2 * np.pi * 42e3, 5.0, 300.0),
-                                          (2e-7, 1e4, 1e3, 77.0)])
+@pytest.mark.parametrize(
+    "m,omega0,Q,T", [(1e-9, 2 * np.pi * 42e3, 5.0, 300.0), (2e-7, 1e4, 1e3, 77.0)]
+)
 def test_brownian_acceleration_through_the_damping_coefficient(m, omega0, Q, T):
     b = m * omega0 / Q  # damping coefficient [N s/m]
     force = np.sqrt(4 * Boltzmann * T * b)  # force noise [N Hz^-1/2]

@@ -11,7 +11,7 @@ from conftest import ROOT, run
 from mems_accel.pipeline import manifest, notebook, paths
 from mems_accel.pipeline.steps import STEPS
 
-GOOD = '''# %% [markdown]
+GOOD = """# %% [markdown]
 # A tiny notebook.
 
 # %% tags=["parameters"]
@@ -20,12 +20,15 @@ params, inputs, outputs = {"x": 1}, {}, {"out": "unused"}
 # %%
 from pathlib import Path
 Path(outputs["out"]).write_text(str(params["x"] * 2))
-'''
+"""
 
-BAD = GOOD + '''
+BAD = (
+    GOOD
+    + """
 # %%
 raise ValueError("broken on purpose")
-'''
+"""
+)
 
 
 @pytest.fixture(autouse=True)
@@ -38,12 +41,14 @@ def test_injected_parameters_override_the_defaults(tmp_path):
     source = tmp_path / "good.py"
     source.write_text(GOOD)
     out = tmp_path / "out.txt"
-    notebook.execute(source, {"x": 21}, {}, {"out": str(out)}, tmp_path / "good.ipynb", tmp_path / "good.html")
+    notebook.execute(
+        source, {"x": 21}, {}, {"out": str(out)}, tmp_path / "good.ipynb", tmp_path / "good.html"
+    )
     assert out.read_text() == "42"
     nb = nbformat.read(tmp_path / "good.ipynb", as_version=4)
     assert any("injected-parameters" in c.metadata.get("tags", []) for c in nb.cells)
     html = (tmp_path / "good.html").read_text()
-    assert "<script src=\"http" not in html and "A tiny notebook" in html
+    assert '<script src="http' not in html and "A tiny notebook" in html
 
 
 def test_failing_cell_is_named_and_nothing_is_written(tmp_path):
@@ -73,10 +78,20 @@ def test_a_declared_input_that_is_never_opened_fails_the_step(tmp_path):
     reading = GOOD + "\n# %%\nopen(inputs['read']).read()\n"
     source.write_text(reading)
     out = {"out": str(tmp_path / "o.txt")}
-    notebook.execute(source, {"x": 1}, {"read": str(read)}, out, tmp_path / "a.ipynb", tmp_path / "a.html")
-    with pytest.raises(notebook.NotebookFailed, match=r"declared inputs never opened: unread: .*unread\.txt"):
-        notebook.execute(source, {"x": 1}, {"read": str(read), "unread": str(unread)}, out,
-                         tmp_path / "b.ipynb", tmp_path / "b.html")
+    notebook.execute(
+        source, {"x": 1}, {"read": str(read)}, out, tmp_path / "a.ipynb", tmp_path / "a.html"
+    )
+    with pytest.raises(
+        notebook.NotebookFailed, match=r"declared inputs never opened: unread: .*unread\.txt"
+    ):
+        notebook.execute(
+            source,
+            {"x": 1},
+            {"read": str(read), "unread": str(unread)},
+            out,
+            tmp_path / "b.ipynb",
+            tmp_path / "b.html",
+        )
     assert not (tmp_path / "b.ipynb").exists()
 
 
@@ -87,12 +102,16 @@ def test_every_notebook_has_a_parameters_cell_and_reads_paths_from_the_workflow(
         nb = jupytext.read(ROOT / step.notebook)
         tagged = [c for c in nb.cells if "parameters" in c.metadata.get("tags", [])]
         assert len(tagged) == 1, name
-        assert f'defaults("{name}")' in tagged[0].source and "workflow = False" in tagged[0].source, name
+        assert (
+            f'defaults("{name}")' in tagged[0].source and "workflow = False" in tagged[0].source
+        ), name
         # The workflow replaces this cell: anything else in it would be lost in a build.
         code = [ln for ln in tagged[0].source.splitlines() if ln.strip() and not ln.startswith("#")]
-        assert code == ["from mems_accel.pipeline.notebook import defaults",
-                        "workflow = False  # the workflow's injected cell sets True",
-                        f'params, inputs, outputs = defaults("{name}")'], name
+        assert code == [
+            "from mems_accel.pipeline.notebook import defaults",
+            "workflow = False  # the workflow's injected cell sets True",
+            f'params, inputs, outputs = defaults("{name}")',
+        ], name
         text = (ROOT / step.notebook).read_text()
         assert "figures/" not in text and "results/" not in text, f"{name} names a path itself"
 
@@ -105,17 +124,24 @@ def test_a_hand_run_writes_into_scratch_not_into_the_build(tmp_path, monkeypatch
     assert set(params) == {"single_axis"}
     for path in outputs.values():
         assert Path(path).is_relative_to(copy / "scratch"), path
-    assert outputs["phase_portraits_sinusoidal"].endswith("scratch/figures/phase_portraits_sinusoidal.png")
+    assert outputs["phase_portraits_sinusoidal"].endswith(
+        "scratch/figures/phase_portraits_sinusoidal.png"
+    )
     _, _, into = notebook.defaults("single_axis_sinusoidal", into_workflow=True)
-    assert into["phase_portraits_sinusoidal"] == str(copy / "figures" / "phase_portraits_sinusoidal.png")
+    assert into["phase_portraits_sinusoidal"] == str(
+        copy / "figures" / "phase_portraits_sinusoidal.png"
+    )
     json.dumps([params, inputs, outputs])  # plain data only
     assert "scratch/" in (ROOT / ".gitignore").read_text().split()
 
 
 def test_a_notebook_runs_as_a_plain_script_by_hand(tmp_path):
     copy = manifest.project_copy(tmp_path / "project", ROOT)
-    proc = run([sys.executable, str(copy / "notebooks" / "schematics.py")], copy / "notebooks",
-               {**manifest.env_for(copy), "PYTHONPATH": str(copy / "src"), "MPLBACKEND": "Agg"})
+    proc = run(
+        [sys.executable, str(copy / "notebooks" / "schematics.py")],
+        copy / "notebooks",
+        {**manifest.env_for(copy), "PYTHONPATH": str(copy / "src"), "MPLBACKEND": "Agg"},
+    )
     assert proc.returncode == 0, proc.stderr[-2000:]
     assert (copy / "scratch" / "figures" / "single_axis_schematic.png").is_file()
     assert not (copy / "figures" / "single_axis_schematic.png").exists()

@@ -1,4 +1,4 @@
-"""The report's equations: written as a physicist writes them, and proved equal to the derivation."""
+"""The report's equations, written as a physicist writes them and proved equal to the derivation."""
 
 import pytest
 import sympy as sm
@@ -42,4 +42,6 @@ def test_dual_axis_spring_energy_keeps_the_rest_length_together(dual):
     assert r"\left(\frac{h}{\sqrt{2}} - d\right)\right)^{2}" in dual["potential"]
     assert dual["eom_1"].startswith(r"m \left(\ddot{f} + \ddot{q}_{1}\right)")
     assert r"\frac{\partial U}{\partial q_{3}}" in dual["eom_3"]
-    assert dual["kinetic"].startswith(r"T = \frac{1}{2} m \left(\left(\dot{f} + \dot{q}_{1}\right)^{2}")
+    assert dual["kinetic"].startswith(
+        r"T = \frac{1}{2} m \left(\left(\dot{f} + \dot{q}_{1}\right)^{2}"
+    )

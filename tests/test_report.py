@@ -22,7 +22,9 @@ def results(tmp_path, monkeypatch):
 
 def test_only_declared_files_are_read(results):
     resolver, tmp = results
-    strict = report.Resolver(results=tmp / "results", declared=frozenset({(tmp / "fig.png").resolve()}))
+    strict = report.Resolver(
+        results=tmp / "results", declared=frozenset({(tmp / "fig.png").resolve()})
+    )
     with pytest.raises(report.ReportError, match="not a declared input"):
         report.resolve("{{num:nb.err}}", "typst", strict)
     with pytest.raises(report.ReportError, match="no step of the registry"):
@@ -59,29 +61,36 @@ def test_placeholders_resolve_as_links_and_items_are_numbered(results):
     text = SOURCE.replace("{fig}", "figures/workflow_graph.png")
     out = report.resolve(text, "typst", resolver)
     # Numbers follow the order of the labels; every reference links to its anchor.
-    assert ("Intro [(1)](#eq-nb-eom), [Figure 1](#fig-one), [Table 1](#tbl-t) and "
-            "[Section 1.1](#sec-later).") in out
+    assert (
+        "Intro [(1)](#eq-nb-eom), [Figure 1](#fig-one), [Table 1](#tbl-t) and "
+        "[Section 1.1](#sec-later)."
+    ) in out
     assert "::: {#eq-nb-eom}\n$$\\ddot q + q = 0$$\n:::" in out
     assert "Error $3\\times10^{-9}$" in out
     assert r"$\gamma_{\mathrm{max}}$ and a $q_{ij}$" in out  # a word, not two indices, upright
     assert ": **Table 1.** A table. {#tbl-t}" in out
     # The provenance comes from the step registry and links to the executed notebook.
-    assert ("**Figure 1.** A figure with $\\sqrt{E}$ Drawn by [`notebooks/workflow_graph.py`]"
-            "(../results/notebooks/workflow_graph.html).") in out
+    assert (
+        "**Figure 1.** A figure with $\\sqrt{E}$ Drawn by [`notebooks/workflow_graph.py`]"
+        "(../results/notebooks/workflow_graph.html)."
+    ) in out
     assert 'width=50% alt="A figure with √E"}' in out
     assert r"\begin{aligned}a &= b, \\ &= c\end{aligned}" in out
     html = report.resolve(text, "html", resolver)
     assert '<span class="eqno">(1)</span>' in html and '<span class="eqno">(2)</span>' in html
 
 
-@pytest.mark.parametrize("text,message", [
-    ("{{num:nb.missing}}", "no entry 'missing'"),
-    ("{{num:other.err}}", "does not exist"),
-    ("{{ref:nb.nothing}}", "names no equation, figure"),
-    ("{{ref:tab.nothing}}", "names no equation, figure"),
-    ("{{typo:nb.err}}", "unresolved placeholders"),
-    ("![A figure](absent.png){#fig-x}", "does not exist"),
-])
+@pytest.mark.parametrize(
+    "text,message",
+    [
+        ("{{num:nb.missing}}", "no entry 'missing'"),
+        ("{{num:other.err}}", "does not exist"),
+        ("{{ref:nb.nothing}}", "names no equation, figure"),
+        ("{{ref:tab.nothing}}", "names no equation, figure"),
+        ("{{typo:nb.err}}", "unresolved placeholders"),
+        ("![A figure](absent.png){#fig-x}", "does not exist"),
+    ],
+)
 def test_missing_values_fail_with_a_clear_message(results, text, message):
     resolver, tmp = results
     with pytest.raises(report.ReportError, match=message):
@@ -97,8 +106,11 @@ def test_math_pandoc_cannot_convert_is_an_error(results):
 
 def test_html_that_would_load_from_the_network_is_refused(tmp_path):
     with pytest.raises(report.ReportError, match="network"):
-        report.render_html('<script src="https://cdn.example/x.js"></script>\n', tmp_path / "x.html",
-                           css=ROOT / "paper" / "report.css")
+        report.render_html(
+            '<script src="https://cdn.example/x.js"></script>\n',
+            tmp_path / "x.html",
+            css=ROOT / "paper" / "report.css",
+        )
     assert not (tmp_path / "x.html").exists()
 
 
@@ -107,28 +119,39 @@ def test_the_build_writes_nothing_the_guard_rejects(tmp_path):
     source.write_text("---\ntitle: A title\n---\n\n# Part\n\nThe omega and q_1 leak here.\n")
     pdf, html = tmp_path / "r.pdf", tmp_path / "r.html"
     with pytest.raises(report.ReportError, match="spelled-out Greek letter") as err:
-        report.build(source, pdf, html, ROOT / "paper" / "template.typ",
-                     ROOT / "paper" / "report.css")
+        report.build(
+            source, pdf, html, ROOT / "paper" / "template.typ", ROOT / "paper" / "report.css"
+        )
     assert "code identifier" in str(err.value) and "HTML" in str(err.value)
     assert not pdf.exists() and not html.exists()
 
 
 def test_citations_and_the_html_page(tmp_path):
     source = tmp_path / "r.md"
-    source.write_text("---\ntitle: A title\nlang: en\n---\n\n# Part {#sec-part}\n\n"
-                      "Damping follows a dissipation function [@landau1976, §25].\n\n"
-                      "# References {.unnumbered}\n\n::: {#refs}\n:::\n")
+    source.write_text(
+        "---\ntitle: A title\nlang: en\n---\n\n# Part {#sec-part}\n\n"
+        "Damping follows a dissipation function [@landau1976, §25].\n\n"
+        "# References {.unnumbered}\n\n::: {#refs}\n:::\n"
+    )
     pdf, html = tmp_path / "r.pdf", tmp_path / "r.html"
-    report.build(source, pdf, html, ROOT / "paper" / "template.typ", ROOT / "paper" / "report.css",
-                 bibliography=ROOT / "paper" / "references.bib")
+    report.build(
+        source,
+        pdf,
+        html,
+        ROOT / "paper" / "template.typ",
+        ROOT / "paper" / "report.css",
+        bibliography=ROOT / "paper" / "references.bib",
+    )
     page = html.read_text()
     assert "<title>A title</title>" in page and 'lang="en"' in page
     assert 'id="TOC"' in page and 'class="header-section-number">1<' in page
-    assert "href=\"#ref-landau1976\" role=\"doc-biblioref\">1, § 25</a>]" in page
+    assert 'href="#ref-landau1976" role="doc-biblioref">1, § 25</a>]' in page
     assert "Landau" in page and "Butterworth-Heinemann" in page and "1976" in page
     assert pdf.read_bytes().startswith(b"%PDF")
 
 
 def test_alt_text_keeps_double_dots_that_plain_text_cannot_print():
-    alt = report.alt_texts([r"![Reading against $\ddot{f}_2$ and $\ddot f$.](figures/x.png){#fig-x}"])
+    alt = report.alt_texts(
+        [r"![Reading against $\ddot{f}_2$ and $\ddot f$.](figures/x.png){#fig-x}"]
+    )
     assert alt["fig-x"] == "Reading against f\u0308₂ and f\u0308."

@@ -7,9 +7,18 @@ import pytest
 
 from conftest import ROOT
 
-SECTIONS = ["Introduction", "Method", "Results: the single-axis accelerometer",
-            "Results: the dual-axis accelerometer", "The linear operating range",
-            "A commercial-grade device", "Discussion", "Conclusion", "Errata", "References"]
+SECTIONS = [
+    "Introduction",
+    "Method",
+    "Results: the single-axis accelerometer",
+    "Results: the dual-axis accelerometer",
+    "The linear operating range",
+    "A commercial-grade device",
+    "Discussion",
+    "Conclusion",
+    "Errata",
+    "References",
+]
 
 
 pytestmark = pytest.mark.slow
@@ -26,7 +35,7 @@ def results(tiny_build):
 
 
 def test_every_section_is_there_numbered_as_in_the_pdf(html):
-    found = re.findall(r'<h1([^>]*)>(.*?)</h1>', html, re.S)[1:]  # after the title
+    found = re.findall(r"<h1([^>]*)>(.*?)</h1>", html, re.S)[1:]  # after the title
     headings = [" ".join(re.sub(r"<span[^>]*>\d+</span>", "", h).split()) for _, h in found]
     assert headings == SECTIONS
     numbers = [re.search(r'data-number="(\d+)"', a) for a, _ in found]
@@ -36,7 +45,10 @@ def test_every_section_is_there_numbered_as_in_the_pdf(html):
 
 def test_the_page_has_a_title_a_language_and_contents(html):
     assert re.search(r'<html[^>]* lang="en"', html)
-    assert "<title>Mechanical models of planar single- and dual-axis MEMS accelerometers</title>" in html
+    assert (
+        "<title>Mechanical models of planar single- and dual-axis MEMS accelerometers</title>"
+        in html
+    )
     assert '<nav id="TOC"' in html and 'name="viewport"' in html
     assert "prefers-color-scheme: dark" in html
 
@@ -82,7 +94,9 @@ def test_every_figure_is_embedded_and_numbered(html):
         assert 'src="data:image/png;base64,' in fig
         assert f"Figure {n}." in fig
         # each caption names the notebook that drew it, linked to its executed HTML
-        assert re.search(r'Drawn by <a href="\.\./results/notebooks/\w+\.html"><code>notebooks/', fig)
+        assert re.search(
+            r'Drawn by <a href="\.\./results/notebooks/\w+\.html"><code>notebooks/', fig
+        )
 
 
 def test_equations_are_numbered_in_order(html):
@@ -94,5 +108,5 @@ def test_errata_rows_each_tie_to_a_check_that_passed(html, results):
     errata = json.loads((results / "errata" / "errata.json").read_text())["errata"]
     assert len(errata) > 10
     assert all(row["passed"] and row["check"].strip() for row in errata)
-    table = html[html.index('id="tbl-errata"'):]
+    table = html[html.index('id="tbl-errata"') :]
     assert len(re.findall(r"<tr", table.split("</table>")[0])) == len(errata) + 1  # + header

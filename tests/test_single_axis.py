@@ -13,7 +13,9 @@ CASES = [(1.0, 0.5, 2.0), (1.0, 2.5, 0.5), (5.0, 5.0, 10.0), (10.0, 0.5, 10.025)
 @pytest.mark.parametrize("omega0,lam,gamma", CASES)
 def test_analytic_and_numerical_solutions_agree(omega0, lam, gamma):
     q, qd = single_axis.response(omega0=omega0, lam=lam, gamma=gamma, t=T)
-    qn, qdn = single_axis.simulate(omega0=omega0, lam=lam, forcing=forcing.sinusoidal(F=1.0, gamma=gamma), t=T)
+    qn, qdn = single_axis.simulate(
+        omega0=omega0, lam=lam, forcing=forcing.sinusoidal(F=1.0, gamma=gamma), t=T
+    )
     assert np.max(np.abs(q - qn)) < 1e-8
     assert np.max(np.abs(qd - qdn)) < 1e-8
 
@@ -48,8 +50,12 @@ def test_steady_state_amplitude_by_hand():
 @pytest.mark.parametrize("omega0,lam", [(1.0, 0.5), (5.0, 2.5), (10.0, 5.0), (10.0, 0.5)])
 def test_resonance_is_the_amplitude_maximum(omega0, lam):
     g3 = single_axis.resonance(omega0, lam)
-    best = minimize_scalar(lambda g: -single_axis.amplitude(omega0, lam, g), bounds=(1e-3, 10 * g3),
-                           method="bounded", options={"xatol": 1e-10})
+    best = minimize_scalar(
+        lambda g: -single_axis.amplitude(omega0, lam, g),
+        bounds=(1e-3, 10 * g3),
+        method="bounded",
+        options={"xatol": 1e-10},
+    )
     assert g3 == pytest.approx(best.x, rel=1e-6)
 
 
@@ -66,16 +72,24 @@ def test_phase_lies_between_zero_and_pi():
     assert np.all(np.diff(phi) > 0)
 
 
-@pytest.mark.parametrize("call,name", [
-    (lambda: single_axis.amplitude(omega0=-1.0, lam=0.5, gamma=1.0), "omega0"),
-    (lambda: single_axis.amplitude(omega0=1.0, lam=-0.5, gamma=1.0), "lam"),
-    (lambda: single_axis.response(omega0=1.0, lam=0.5, gamma=0.0, t=T), "gamma"),
-    (lambda: single_axis.response(omega0=1.0, lam=0.5, gamma=1.0, t=T[::-1]), "t"),
-    (lambda: single_axis.resonance(omega0="fast", lam=0.5), "omega0"),
-    (lambda: forcing.sinusoidal(F=-1.0, gamma=1.0), "F"),
-    (lambda: forcing.polynomial(A=0.0), "A"),
-    (lambda: single_axis.simulate(omega0=1.0, lam=0.5, forcing=forcing.polynomial(A=1.0), t=T, rtol=0), "rtol"),
-])
+@pytest.mark.parametrize(
+    "call,name",
+    [
+        (lambda: single_axis.amplitude(omega0=-1.0, lam=0.5, gamma=1.0), "omega0"),
+        (lambda: single_axis.amplitude(omega0=1.0, lam=-0.5, gamma=1.0), "lam"),
+        (lambda: single_axis.response(omega0=1.0, lam=0.5, gamma=0.0, t=T), "gamma"),
+        (lambda: single_axis.response(omega0=1.0, lam=0.5, gamma=1.0, t=T[::-1]), "t"),
+        (lambda: single_axis.resonance(omega0="fast", lam=0.5), "omega0"),
+        (lambda: forcing.sinusoidal(F=-1.0, gamma=1.0), "F"),
+        (lambda: forcing.polynomial(A=0.0), "A"),
+        (
+            lambda: single_axis.simulate(
+                omega0=1.0, lam=0.5, forcing=forcing.polynomial(A=1.0), t=T, rtol=0
+            ),
+            "rtol",
+        ),
+    ],
+)
 def test_bad_arguments_name_the_argument(call, name):
     with pytest.raises(ValueError, match=f"`{name}`"):
         call()
@@ -92,8 +106,12 @@ def test_integrator_failure_raises_with_the_case_named(monkeypatch):
 
 def test_cases_integrated_together_match_the_analytic_solutions():
     cases = [(1.0, 0.5, 2.0), (5.0, 5.0, 2.5), (10.0, 0.5, 10.025)]
-    runs = single_axis.simulate_many(omega0=[c[0] for c in cases], lam=[c[1] for c in cases], t=T,
-                                     forcing=[forcing.sinusoidal(F=1.0, gamma=c[2]) for c in cases])
+    runs = single_axis.simulate_many(
+        omega0=[c[0] for c in cases],
+        lam=[c[1] for c in cases],
+        t=T,
+        forcing=[forcing.sinusoidal(F=1.0, gamma=c[2]) for c in cases],
+    )
     for (w, lam, g), (qn, qdn) in zip(cases, runs):
         q, qd = single_axis.response(omega0=w, lam=lam, gamma=g, t=T)
         assert max(np.max(np.abs(q - qn)), np.max(np.abs(qd - qdn))) < 1e-8
@@ -101,7 +119,9 @@ def test_cases_integrated_together_match_the_analytic_solutions():
 
 def test_cases_of_different_lengths_are_refused():
     with pytest.raises(ValueError, match="same length"):
-        single_axis.simulate_many(omega0=[1.0, 2.0], lam=[0.5], forcing=[forcing.polynomial(A=1.0)], t=T)
+        single_axis.simulate_many(
+            omega0=[1.0, 2.0], lam=[0.5], forcing=[forcing.polynomial(A=1.0)], t=T
+        )
 
 
 # --- frequency response -------------------------------------------------------------------
@@ -113,8 +133,9 @@ GAMMA = np.geomspace(1e-3, 1e3, 601)
 def test_transfer_function_matches_amplitude_phase_and_limits(omega0, lam):
     H = single_axis.transfer_function(omega0, lam, GAMMA)
     F = 0.7
-    assert np.allclose(np.abs(H) * GAMMA**2 * F, single_axis.amplitude(omega0, lam, GAMMA, F),
-                       rtol=1e-13, atol=0)
+    assert np.allclose(
+        np.abs(H) * GAMMA**2 * F, single_axis.amplitude(omega0, lam, GAMMA, F), rtol=1e-13, atol=0
+    )
     # H = −e^{−iφ}/|P|: −H lags by exactly the phase φ of eq (28)
     assert np.allclose(np.angle(-H), -single_axis.phase(omega0, lam, GAMMA), atol=1e-13)
     assert single_axis.transfer_function(omega0, lam, 0.0) == -1 / omega0**2
@@ -127,11 +148,14 @@ def test_transfer_function_matches_amplitude_phase_and_limits(omega0, lam):
 def test_group_delay_is_minus_the_derivative_of_the_phase(omega0, lam):
     g = np.geomspace(1e-2 * omega0, 1e2 * omega0, 301)
     h = 1e-6 * g  # central difference, error O(h²) relative
-    unwrapped = lambda x: np.unwrap(np.angle(single_axis.transfer_function(omega0, lam, x)))
+    def unwrapped(x):
+        return np.unwrap(np.angle(single_axis.transfer_function(omega0, lam, x)))
     numeric = -(unwrapped(g + h) - unwrapped(g - h)) / (2 * h)
     tau = single_axis.group_delay(omega0, lam, g)
     assert np.allclose(tau, numeric, rtol=1e-6, atol=0)
-    assert single_axis.group_delay(omega0, lam, 0.0) == pytest.approx(2 * lam / omega0**2, rel=1e-15)
+    assert single_axis.group_delay(omega0, lam, 0.0) == pytest.approx(
+        2 * lam / omega0**2, rel=1e-15
+    )
 
 
 def test_gain_db_closed_forms():
@@ -171,16 +195,23 @@ def _settling_by_integration(omega0, lam, tol):
 
     q_inf = -1 / omega0**2
     t_end = 3 * max(np.log(1 / tol) / lam, 2 * lam * np.log(1 / tol) / omega0**2)
-    sol = solve_ivp(lambda t, x: [x[1], -1 - 2 * lam * x[1] - omega0**2 * x[0]], (0, t_end),
-                    [0.0, 0.0], method="DOP853", rtol=1e-12, atol=1e-14 / omega0**2,
-                    dense_output=True)
+    sol = solve_ivp(
+        lambda t, x: [x[1], -1 - 2 * lam * x[1] - omega0**2 * x[0]],
+        (0, t_end),
+        [0.0, 0.0],
+        method="DOP853",
+        rtol=1e-12,
+        atol=1e-14 / omega0**2,
+        dense_output=True,
+    )
     t = np.linspace(0, t_end, 400001)
     outside = np.abs(sol.sol(t)[0] - q_inf) > tol * abs(q_inf)
     return t[np.nonzero(outside)[0][-1]], t[1] - t[0]
 
 
-@pytest.mark.parametrize("omega0,lam", [(1.0, 0.05), (2.0, 0.9), (1.0, 0.7797), (1.0, 1.0),
-                                        (3.0, 3.3), (1.0, 4.0)])
+@pytest.mark.parametrize(
+    "omega0,lam", [(1.0, 0.05), (2.0, 0.9), (1.0, 0.7797), (1.0, 1.0), (3.0, 3.3), (1.0, 4.0)]
+)
 def test_settling_time_against_integration(omega0, lam):
     ts = single_axis.settling_time(omega0, lam, tol=0.02)
     numeric, dt = _settling_by_integration(omega0, lam, 0.02)

@@ -72,5 +72,10 @@ def test_symbolic_amplitude_matches_numeric_module():
 def test_checks_of_the_printed_forms_ran(checks):
     # The comparisons with the source report's printed equations stay among the derivation's
     # own checks (the errata compute theirs independently, in mems_accel.checks).
-    assert {"eom_without_fdot2", "q_h_eq25_as_printed", "lagrangian_has_U", "phase_range",
-            "eom_free_of_h"} <= set(checks)
+    assert {
+        "eom_without_fdot2",
+        "q_h_eq25_as_printed",
+        "lagrangian_has_U",
+        "phase_range",
+        "eom_free_of_h",
+    } <= set(checks)

@@ -52,11 +52,22 @@ def test_a_broken_down_gamma_max_is_flagged_and_the_vertices_confirm_it():
     omega_t, period = OMEGA_T, 2 * math.pi / gamma
     t_end = max(SPEC["settle_periods"] * period, SPEC["settle_decay"] / LAM) + period
     q0, qdot0 = sweep._linear_orbit(omega_t, LAM, gamma, 1.0)
-    run = dual_axis.simulate("revolving", np.linspace(0, t_end, SPEC["n_t"]), q0=q0,
-                             qdot0=qdot0, gamma=gamma, k=K, c=C, F=1.0, rtol=SPEC["rtol"],
-                             atol=SPEC["atol"])
-    reach = max(np.max(np.abs(dual_axis.vertices_at(run.q[:, i], (0.0, 0.0, 0.0))[0]))
-                for i in range(run.t.size))
+    run = dual_axis.simulate(
+        "revolving",
+        np.linspace(0, t_end, SPEC["n_t"]),
+        q0=q0,
+        qdot0=qdot0,
+        gamma=gamma,
+        k=K,
+        c=C,
+        F=1.0,
+        rtol=SPEC["rtol"],
+        atol=SPEC["atol"],
+    )
+    reach = max(
+        np.max(np.abs(dual_axis.vertices_at(run.q[:, i], (0.0, 0.0, 0.0))[0]))
+        for i in range(run.t.size)
+    )
     assert reach > device.H / 2  # a corner of the proof mass is beyond the packaging wall
 
 
@@ -64,8 +75,7 @@ def test_every_solve_is_recorded_with_its_flag():
     point = sweep.run_point(K, 1.0, 1e-3, SPEC)
     assert point["physical"] and point["F_over_h"] == 1e-3
     assert len(point["solves"]) >= SPEC["n_scan"] // 2
-    assert all(set(s) == {"gamma", "ratio", "broken_down", "max_rotation"}
-               for s in point["solves"])
+    assert all(set(s) == {"gamma", "ratio", "broken_down", "max_rotation"} for s in point["solves"])
 
 
 def test_sweep_point_files_are_named_by_k_c_and_F():

@@ -6,11 +6,21 @@ from mems_accel.pipeline import tables
 from mems_accel.pipeline.results import sci
 
 
-@pytest.mark.parametrize("x,digits,cell", [
-    (0.5, 3, "0.500"), (12.0, 3, "12.0"), (1234.5, 3, "1230"), (9.9996, 3, "10.0"),
-    (-0.0123, 2, "-0.012"), (0.0, 3, "0"), (None, 3, "–"), (float("nan"), 3, "–"),
-    (1.234e-5, 3, r"$1.23\times10^{-5}$"), (6.96e6, 3, r"$6.96\times10^{6}$"),
-])
+@pytest.mark.parametrize(
+    "x,digits,cell",
+    [
+        (0.5, 3, "0.500"),
+        (12.0, 3, "12.0"),
+        (1234.5, 3, "1230"),
+        (9.9996, 3, "10.0"),
+        (-0.0123, 2, "-0.012"),
+        (0.0, 3, "0"),
+        (None, 3, "–"),
+        (float("nan"), 3, "–"),
+        (1.234e-5, 3, r"$1.23\times10^{-5}$"),
+        (6.96e6, 3, r"$6.96\times10^{6}$"),
+    ],
+)
 def test_significant_figures_are_kept_with_trailing_zeros(x, digits, cell):
     assert tables.significant(digits)(x) == cell
 
@@ -31,9 +41,17 @@ def test_a_table_has_units_that_do_not_break_and_one_row_per_record():
         tables.markdown_table(cols, [(1.0,)])
 
 
-@pytest.mark.parametrize("x,digits,out", [
-    (69.6, 3, "69.6"), (6.96e1, 3, "69.6"), (0.05, 2, "0.050"), (3e-9, 2, r"3.0\times10^{-9}"),
-    (1.2e4, 2, r"1.2\times10^{4}"), (9.99e-3, 2, r"0.010"), (2.5e-3, 2, r"2.5\times10^{-3}"),
-])
+@pytest.mark.parametrize(
+    "x,digits,out",
+    [
+        (69.6, 3, "69.6"),
+        (6.96e1, 3, "69.6"),
+        (0.05, 2, "0.050"),
+        (3e-9, 2, r"3.0\times10^{-9}"),
+        (1.2e4, 2, r"1.2\times10^{4}"),
+        (9.99e-3, 2, r"0.010"),
+        (2.5e-3, 2, r"2.5\times10^{-3}"),
+    ],
+)
 def test_sci_is_plain_for_moderate_magnitudes(x, digits, out):
     assert sci(x, digits) == out

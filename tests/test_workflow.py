@@ -33,6 +33,7 @@ def test_dag_is_rendered_without_graphviz():
 
 # --- the tiny build in a folder of its own ------------------------------------------------------
 
+
 @pytest.mark.slow
 def test_a_build_in_its_own_folder_writes_nothing_into_the_checkout(tiny_build):
     for name in manifest.outputs_to_rebuild():
@@ -75,8 +76,13 @@ def test_executed_notebooks_show_their_figures(tiny_build):
         if not step.figures():
             continue
         nb = nbformat.read(tiny_build.root / step.executed, as_version=4)
-        images = [o for c in nb.cells if c.cell_type == "code" for o in c.get("outputs", [])
-                  if "image/png" in o.get("data", {})]
+        images = [
+            o
+            for c in nb.cells
+            if c.cell_type == "code"
+            for o in c.get("outputs", [])
+            if "image/png" in o.get("data", {})
+        ]
         stills = [f for f in step.figures().values() if f.suffix == ".png"]
         assert len(images) >= len(stills), f"{name}: {len(images)} images for {len(stills)} figures"
         html = (tiny_build.root / step.html).read_text()
@@ -94,28 +100,41 @@ def test_snakemake_report_bundles_every_figure_with_its_caption(tiny_build):
     for figure in manifest.expected_files():
         if figure.startswith("figures/"):
             assert any(n.endswith(figure.split("/")[-1]) for n in names), figure
-    caption = (tiny_build.root / "results/report/captions/phase_portraits_sinusoidal.rst").read_text()
+    caption = (
+        tiny_build.root / "results/report/captions/phase_portraits_sinusoidal.rst"
+    ).read_text()
     assert "Phase portraits" in caption and "{{" not in caption
 
 
 # --- dependencies computed from the imports ---------------------------------------------------
 
+
 def _package_files():
-    return sorted(p for p in (ROOT / paths.PACKAGE).rglob("*")
-                  if p.is_file() and "__pycache__" not in p.parts)
+    return sorted(
+        p for p in (ROOT / paths.PACKAGE).rglob("*") if p.is_file() and "__pycache__" not in p.parts
+    )
 
 
 def _expected_steps(module):
     """The notebook steps (and other rules) whose code closure holds `module`."""
     src = ROOT / "src"
     runner = deps.closure([NOTEBOOK_RUNNER], src)
-    steps = {name for name, step in STEPS.items()
-             if module in deps.closure([ROOT / step.notebook, NOTEBOOK_RUNNER], src)}
+    steps = {
+        name
+        for name, step in STEPS.items()
+        if module in deps.closure([ROOT / step.notebook, NOTEBOOK_RUNNER], src)
+    }
     rules = {
         "report": deps.closure([ROOT / paths.PACKAGE / "pipeline" / "report.py"], src),
         "sweep_point": deps.closure([ROOT / paths.PACKAGE / "pipeline" / "sweep_point.py"], src),
-        "rulegraph": deps.closure([ROOT / "Snakefile", *(ROOT / "rules").glob("*.smk"),
-                                   ROOT / paths.PACKAGE / "figures" / "dag.py"], src),
+        "rulegraph": deps.closure(
+            [
+                ROOT / "Snakefile",
+                *(ROOT / "rules").glob("*.smk"),
+                ROOT / paths.PACKAGE / "figures" / "dag.py",
+            ],
+            src,
+        ),
     }
     assert set(runner) <= set(rules["report"]) | set(runner)
     return steps | {rule for rule, files in rules.items() if module in files}
@@ -126,19 +145,29 @@ def test_hand_written_import_edges():
     src, pkg = ROOT / "src", ROOT / paths.PACKAGE
 
     def closure_of(step):
-        return {p.relative_to(pkg).as_posix() for p in deps.closure([ROOT / STEPS[step].notebook], src)}
+        return {
+            p.relative_to(pkg).as_posix() for p in deps.closure([ROOT / STEPS[step].notebook], src)
+        }
 
     assert {"single_axis.py", "forcing.py", "_validate.py"} <= closure_of("single_axis_sinusoidal")
     assert "forcing.py" in closure_of("single_axis_polynomial")  # once missed by a hand-kept list
     # The errata's data file sits beside their module; their computations are imported by name.
-    assert {"checks/errata.py", "checks/errata.yaml", "checks/claims_single_axis.py",
-            "checks/claims_dual_axis.py", "checks/claims_linearity.py"} <= closure_of("errata")
+    assert {
+        "checks/errata.py",
+        "checks/errata.yaml",
+        "checks/claims_single_axis.py",
+        "checks/claims_dual_axis.py",
+        "checks/claims_linearity.py",
+    } <= closure_of("errata")
     assert "dual_axis.py" in closure_of("schematics")  # likewise
     assert "figures/matplotlibrc" in closure_of("schematics")  # a data file beside style.py
-    assert "pipeline/report.py" in {p.relative_to(pkg).as_posix()
-                                    for p in deps.closure([NOTEBOOK_RUNNER], src)}
-    sweep = {p.relative_to(pkg).as_posix()
-             for p in deps.closure([pkg / "pipeline" / "sweep_point.py"], src)}
+    assert "pipeline/report.py" in {
+        p.relative_to(pkg).as_posix() for p in deps.closure([NOTEBOOK_RUNNER], src)
+    }
+    sweep = {
+        p.relative_to(pkg).as_posix()
+        for p in deps.closure([pkg / "pipeline" / "sweep_point.py"], src)
+    }
     assert {"single_axis.py", "dual_axis.py", "linearity.py", "sweep.py"} <= sweep
     assert "derivation/single_axis.py" not in closure_of("realistic")
 
@@ -176,16 +205,26 @@ def test_editing_each_package_file_reruns_exactly_the_steps_that_import_it(tiny_
     shutil.copytree(tiny_build.root, build, symlinks=True)
     snakemake = ForkedSnakemake(build)
     # mtime only: the copy's source paths differ from those the tiny build recorded.
-    args = ["-s", str(checkout / "Snakefile"), "--configfile", str(TINY), "--cores", "1",
-            "--rerun-triggers", "mtime"]
+    args = [
+        "-s",
+        str(checkout / "Snakefile"),
+        "--configfile",
+        str(TINY),
+        "--cores",
+        "1",
+        "--rerun-triggers",
+        "mtime",
+    ]
     assert snakemake("--touch", *args)[0] == 0
     code, dot = snakemake("--rulegraph", *args)
-    dot = dot[dot.index("digraph"):]
+    dot = dot[dot.index("digraph") :]
     wrong = {}
     for module in _package_files():
         copy = checkout / module.relative_to(ROOT)
         original, stat = copy.read_bytes(), copy.stat()
-        copy.write_bytes(original + (b"\n/* edited */\n" if copy.suffix == ".css" else b"\n# edited\n"))
+        copy.write_bytes(
+            original + (b"\n/* edited */\n" if copy.suffix == ".css" else b"\n# edited\n")
+        )
         try:
             code, out = snakemake("--dry-run", *args)
         finally:  # as it was, mtime included, so it does not count as edited next time

@@ -25,8 +25,7 @@ from dataclasses import dataclass
 import numpy as np
 from scipy.integrate import solve_ivp
 
-from mems_accel import device
-from mems_accel import _validate
+from mems_accel import _validate, device
 from mems_accel.device import parameters, vertices_at  # re-exported: this module's API
 
 _GENERATED = []  # the generated functions handed over by use_generated(), if any
@@ -89,8 +88,17 @@ def kinematics(motion, gamma=1.0, F=REVOLUTION):
 
     def r(t):
         cs, sn = math.cos(gamma * t), math.sin(gamma * t)
-        return (F * cs, G * sn, spin * t, -F * gamma * sn, G * gamma * cs, spin,
-                -F * gamma**2 * cs, -G * gamma**2 * sn, 0.0)
+        return (
+            F * cs,
+            G * sn,
+            spin * t,
+            -F * gamma * sn,
+            G * gamma * cs,
+            spin,
+            -F * gamma**2 * cs,
+            -G * gamma**2 * sn,
+            0.0,
+        )
 
     return r
 
@@ -259,8 +267,21 @@ def _diagnostics(q, r, p):
     return lengths, outside, collapsed
 
 
-def simulate(motion, t, q0=(0, 0, 0), qdot0=(0, 0, 0), gamma=1.0, k=device.K, m=device.M,
-             h=device.H, d=device.D, c=0.0, rtol=1e-10, atol=1e-12, F=REVOLUTION):
+def simulate(
+    motion,
+    t,
+    q0=(0, 0, 0),
+    qdot0=(0, 0, 0),
+    gamma=1.0,
+    k=device.K,
+    m=device.M,
+    h=device.H,
+    d=device.D,
+    c=0.0,
+    rtol=1e-10,
+    atol=1e-12,
+    F=REVOLUTION,
+):
     """Integrate the dual-axis equations of motion with DOP853.
 
     Parameters
@@ -301,8 +322,9 @@ def simulate(motion, t, q0=(0, 0, 0), qdot0=(0, 0, 0), gamma=1.0, k=device.K, m=
     rhs = make_rhs(motion, gamma, F=F)  # validates motion, gamma and F
     case = f"motion {motion!r} (gamma={gamma:g}, F={F:g})"
     try:
-        sol = solve_ivp(rhs, (t[0], t[-1]), x0, method="DOP853", t_eval=t, args=(p,),
-                        rtol=rtol, atol=atol)
+        sol = solve_ivp(
+            rhs, (t[0], t[-1]), x0, method="DOP853", t_eval=t, args=(p,), rtol=rtol, atol=atol
+        )
     except ZeroDivisionError as exc:  # the math-module code divides by ℓ_j: a spring of length 0
         raise RuntimeError(f"solve_ivp failed for {case}: a spring length reached zero") from exc
     if not sol.success or sol.y.shape != (6, t.size):

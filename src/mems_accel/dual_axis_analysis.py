@@ -20,8 +20,7 @@ import numpy as np
 from scipy.linalg import eigh
 from scipy.optimize import root
 
-from mems_accel import device, dual_axis
-from mems_accel import single_axis
+from mems_accel import device, dual_axis, single_axis
 
 N_PRESCRIBED = 9  # f, g, θ and their first and second derivatives
 
@@ -92,8 +91,10 @@ def linear_jacobians(p, step=1e-6):
         return np.column_stack([(evaluate(e) - evaluate(-e)) / (2 * step) for e in eye])
 
     zero_x, zero_r = np.zeros(6), np.zeros(N_PRESCRIBED)
-    return (columns(6, lambda e: acc(zero_x + e, zero_r)),
-            columns(N_PRESCRIBED, lambda e: acc(zero_x, zero_r + e)))
+    return (
+        columns(6, lambda e: acc(zero_x + e, zero_r)),
+        columns(N_PRESCRIBED, lambda e: acc(zero_x, zero_r + e)),
+    )
 
 
 def packaging_readout(result):
@@ -165,8 +166,17 @@ def line_departure(xy):
     return float(math.sqrt(max(mu[0], 0.0) / mu[1]))
 
 
-def path_departure(amplitude, direction, t_end, n_t=2001, k=device.K, m=device.M, h=device.H,
-                   d=device.D, rtol=1e-11):
+def path_departure(
+    amplitude,
+    direction,
+    t_end,
+    n_t=2001,
+    k=device.K,
+    m=device.M,
+    h=device.H,
+    d=device.D,
+    rtol=1e-11,
+):
     """Departure from a straight line of a free release with the packaging at rest.
 
     The mass starts at rest at `amplitude` [m] · (cos `direction`, sin `direction`) with
@@ -181,8 +191,9 @@ def path_departure(amplitude, direction, t_end, n_t=2001, k=device.K, m=device.M
     t = np.linspace(0.0, t_end, n_t)
     q0 = (amplitude * math.cos(direction), amplitude * math.sin(direction), 0.0)
     # atol in proportion to the amplitude: the departure is small at small amplitudes.
-    run = dual_axis.simulate("stationary", t, q0=q0, k=k, m=m, h=h, d=d, rtol=rtol,
-                             atol=rtol * amplitude * 1e-2)
+    run = dual_axis.simulate(
+        "stationary", t, q0=q0, k=k, m=m, h=h, d=d, rtol=rtol, atol=rtol * amplitude * 1e-2
+    )
     return line_departure(run.q[:2])
 
 

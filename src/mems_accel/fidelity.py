@@ -20,8 +20,9 @@ def _transition(omega0, lam, s):
     """e^{As} for the state (q, q̇) of eq (7), shape(..., 2, 2), from :func:`_free_response`."""
     C, S, _, _ = single_axis._free_response(omega0, lam, np.asarray(s, dtype=float))
     e = np.exp(-lam * np.asarray(s, dtype=float))
-    return np.moveaxis(e * np.array([[C + lam * S, S], [-(omega0**2) * S, C - lam * S]]),
-                       (0, 1), (-2, -1))
+    return np.moveaxis(
+        e * np.array([[C + lam * S, S], [-(omega0**2) * S, C - lam * S]]), (0, 1), (-2, -1)
+    )
 
 
 def reading(omega0, lam, forcing, t):
@@ -49,7 +50,10 @@ def reading(omega0, lam, forcing, t):
     if t[0] != 0 or not np.allclose(np.diff(t), dt, rtol=1e-9, atol=0):
         raise ValueError("`t` must be equally spaced and start at 0")
     phi = _transition(omega0, lam, dt)
-    e_b = lambda s: -_transition(omega0, lam, s)[:, 1]  # e^{As}B with B = (0, −1)
+
+    def e_b(s):  # e^{As}B with B = (0, −1)
+        return -_transition(omega0, lam, s)[:, 1]
+
     m0 = quad_vec(lambda s: e_b(s) * s / dt, 0.0, dt, epsabs=0, epsrel=1e-13)[0]
     m1 = quad_vec(lambda s: e_b(s) * (dt - s) / dt, 0.0, dt, epsabs=0, epsrel=1e-13)[0]
     u = forcing.fddot(t)
@@ -110,3 +114,38 @@ def omega0_for_error(zeta, forcing, t, target=0.05, omega0_start=1e3, factor=1.5
         if lo < 1e-6 * omega0_start:
             raise RuntimeError("no omega0 with an error above the target was found")
     return float(np.exp(brentq(excess, np.log(lo), np.log(hi), xtol=1e-7)))
+
+
+def duhamel(omega0, lam, fddot, t, epsabs=1e-13, epsrel=1e-12):
+    """q₁(t) from rest by the Duhamel integral, q₁(t) = −∫₀ᵗ h(t − s) f̈(s) ds, by quadrature.
+
+    An independent route to the solution of q̈ + 2λq̇ + ω₀²q = −f̈: no time stepping, only the
+    impulse response h(s) = e^{−λs} S(s) (S the free response with S(0) = 0, Ṡ(0) = 1).
+
+    Parameters
+    ----------
+    omega0, lam : float
+        Natural frequency ω₀ [rad/s] and damping coefficient λ [1/s].
+    fddot : callable
+        f̈(s) [m/s²] for a scalar time s.
+    t : array_like, shape(n,)
+        Times at which to evaluate q₁ [s].
+
+    Returns
+    -------
+    ndarray, shape(n,)
+        q₁ [m].
+    """
+    from scipy.integrate import quad
+
+    omega0, lam = positive("omega0", omega0), nonnegative("lam", lam)
+
+    def impulse(s):
+        return float(np.exp(-lam * s) * single_axis._free_response(omega0, lam, np.asarray(s))[1])
+
+    def at(tk):
+        return -quad(
+            lambda s: impulse(tk - s) * fddot(s), 0.0, tk, epsabs=epsabs, epsrel=epsrel, limit=400
+        )[0]
+
+    return np.array([at(float(tk)) for tk in np.asarray(t, dtype=float)])

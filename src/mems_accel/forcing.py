@@ -10,7 +10,6 @@ import numpy as np
 import sympy as sm
 
 from mems_accel._validate import positive
-
 from mems_accel.derivation.single_axis import A_f, F_f, gamma_f, t
 
 SINUSOIDAL = F_f * sm.sin(gamma_f * t)  # f₁, source report §2.2.1
@@ -29,7 +28,9 @@ class Forcing:
         funcs = [sm.lambdify(t, e, modules="numpy", cse=True) for e in derivatives]
         object.__setattr__(self, "_funcs", funcs)
         # An integrator asks for one time at a time; plain floats through `math` are faster.
-        object.__setattr__(self, "fddot_scalar", sm.lambdify(t, derivatives[2], modules="math", cse=True))
+        object.__setattr__(
+            self, "fddot_scalar", sm.lambdify(t, derivatives[2], modules="math", cse=True)
+        )
 
     def _eval(self, n, time):
         time = np.asarray(time, dtype=float)

@@ -15,7 +15,6 @@ from scipy import optimize
 
 from mems_accel import linearity
 
-
 # --- independent check: bracketing root-finder --------------------------------------------
 
 
@@ -134,18 +133,18 @@ def comparison_table(omega0, lam, E):
         ("+E" or "-E") and ``series_applicable``; series entries are nan where ω0² ≤ 2λ².
     """
     rows = []
-    for w, l, e in product(omega0, lam, E):
-        exact, side = linearity.gamma_max_exact(w, l, e, return_side=True)
-        series, small = linearity.gamma_max_series(w, l, e), linearity.gamma_max_small_damping(w, e)
+    for w, lam_, e in product(omega0, lam, E):
+        exact, side = linearity.gamma_max_exact(w, lam_, e, return_side=True)
+        series, small = linearity.gamma_max_series(w, lam_, e), linearity.gamma_max_small_damping(w, e)
         rows.append({
-            "omega0": float(w), "lam": float(l), "E": float(e), "zeta": l / w,
+            "omega0": float(w), "lam": float(lam_), "E": float(e), "zeta": lam_ / w,
             "gamma_max_exact": exact,
             "gamma_max_series": series,
             "gamma_max_small_damping": small,
             "rel_err_series": _relative_error(series, exact),
             "rel_err_small_damping": _relative_error(small, exact),
             "side": linearity.SIDE_LABELS[side],
-            "series_applicable": bool(w**2 > 2 * l**2),
+            "series_applicable": bool(w**2 > 2 * lam_**2),
         })  # fmt: skip
     return rows
 
@@ -191,17 +190,17 @@ def _series_order_coefficient(zeta):
     return a2 / (2 * a1**2)
 
 
-def _verify_case(w, l, e, rtol):
+def _verify_case(w, lam, e, rtol):
     """Failures (strings) for one (ω0, λ, E): exact vs scan, and |r(γ_max) − 1| = E."""
     out = []
-    exact, side = linearity.gamma_max_exact(w, l, e, return_side=True)
-    scan, scan_side = gamma_max_scan(w, l, e)
-    tag = f"omega0={w:g}, lam={l:g}, E={e:g}"
+    exact, side = linearity.gamma_max_exact(w, lam, e, return_side=True)
+    scan, scan_side = gamma_max_scan(w, lam, e)
+    tag = f"omega0={w:g}, lam={lam:g}, E={e:g}"
     if not abs(exact - scan) <= rtol * exact:
         out.append(f"{tag}: quadratic root {exact!r} vs scan {scan!r} (rtol {rtol:g})")
     if side != scan_side:
         out.append(f"{tag}: binding side {side:+d} vs scan {scan_side:+d}")
-    residual = abs(linearity.response_ratio(exact, w, l) - 1) - e
+    residual = abs(linearity.response_ratio(exact, w, lam) - 1) - e
     if not abs(residual) <= rtol * max(e, 1.0):
         out.append(f"{tag}: |r(gamma_max) - 1| - E = {residual:.3g} (rtol {rtol:g})")
     return out
@@ -249,9 +248,9 @@ def verify(omega0, lam, E, *, rtol=1e-9, raise_on_failure=True):
     from mems_accel.derivation import linearity as lin
 
     failures = []
-    for w, l, e in product(omega0, lam, E):
-        failures += _verify_case(w, l, e, rtol)
-    zetas = {0.0} | {l / w for w, l in product(omega0, lam) if 2 * (l / w) ** 2 < 1}
+    for w, lam_, e in product(omega0, lam, E):
+        failures += _verify_case(w, lam_, e, rtol)
+    zetas = {0.0} | {lam_ / w for w, lam_ in product(omega0, lam) if 2 * (lam_ / w) ** 2 < 1}
     for z in sorted(zetas):
         failures += _verify_series_limit(z)
     failures += [f"symbolic check failed: {k}" for k, ok in lin.checks().items() if not ok]

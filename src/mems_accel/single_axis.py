@@ -99,7 +99,7 @@ def simulate(omega0, lam, forcing, t, rtol=RTOL, atol=ATOL):
     Returns ``(q, qdot)``, arrays shaped like `t`.  Raises RuntimeError naming the case if
     the integrator fails: a truncated trajectory is never returned.
     """
-    (q, qdot), = simulate_many([omega0], [lam], [forcing], t, rtol=rtol, atol=atol)
+    ((q, qdot),) = simulate_many([omega0], [lam], [forcing], t, rtol=rtol, atol=atol)
     return q, qdot
 
 
@@ -136,9 +136,13 @@ def simulate_many(omega0, lam, forcing, t, rtol=RTOL, atol=ATOL):
         base = np.array([a(time) for a in accelerations])
         return np.concatenate([qd, -2 * lam * qd - omega0**2 * q - base])
 
-    sol = solve_ivp(rhs, (0.0, t[-1]), np.zeros(2 * n), method="DOP853", t_eval=t, rtol=rtol, atol=atol)
+    sol = solve_ivp(
+        rhs, (0.0, t[-1]), np.zeros(2 * n), method="DOP853", t_eval=t, rtol=rtol, atol=atol
+    )
     if not sol.success or sol.y.shape[1] != t.size:
-        cases = "; ".join(f"omega0={w:g}, lam={v:g}, forcing={f.label}" for w, v, f in zip(omega0, lam, forcing))
+        cases = "; ".join(
+            f"omega0={w:g}, lam={v:g}, forcing={f.label}" for w, v, f in zip(omega0, lam, forcing)
+        )
         raise RuntimeError(f"single-axis integration failed for {cases}: {sol.message}")
     return [(sol.y[i], sol.y[n + i]) for i in range(n)]
 
@@ -302,8 +306,13 @@ def settling_time(omega0, lam, tol=0.02):
         lo, hi, sign = 0.0, 1 / lam, 1
         while step_error(omega0, lam, hi) > tol:  # slowest decay rate ≥ ω₀²/(2λ)
             lo, hi = hi, 2 * hi
-    return brentq(lambda x: sign * step_error(omega0, lam, x) - tol, lo, hi,
-                  xtol=1e-16 / omega0, rtol=4 * np.finfo(float).eps)
+    return brentq(
+        lambda x: sign * step_error(omega0, lam, x) - tol,
+        lo,
+        hi,
+        xtol=1e-16 / omega0,
+        rtol=4 * np.finfo(float).eps,
+    )
 
 
 def fastest_settling(tol=0.02, zeta_range=(1e-2, 10.0), n=2000, xtol=1e-13):
@@ -343,6 +352,10 @@ def fastest_settling(tol=0.02, zeta_range=(1e-2, 10.0), n=2000, xtol=1e-13):
             mid = 0.5 * (lo + hi)
             lo, hi = (lo, mid) if _last_peak_index(1.0, mid, tol) == n_hi else (mid, hi)
         return float(hi), settling_time(1.0, hi, tol)
-    best = minimize_scalar(lambda z: settling_time(1.0, z, tol), bounds=(lo, hi),
-                           method="bounded", options={"xatol": xtol})
+    best = minimize_scalar(
+        lambda z: settling_time(1.0, z, tol),
+        bounds=(lo, hi),
+        method="bounded",
+        options={"xatol": xtol},
+    )
     return float(best.x), float(best.fun)

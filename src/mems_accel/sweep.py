@@ -64,8 +64,21 @@ def orbit_ratio(gamma, k, c, F, spec, m=device.M, h=device.H, d=device.D):
     t = np.linspace(0.0, settle + period, spec["n_t"])
     q0, qdot0 = _linear_orbit(omega_t, lam, gamma, F)
     # atol in proportion to F: the orbit's size scales with the drive.
-    run = dual_axis.simulate("revolving", t, q0=q0, qdot0=qdot0, gamma=gamma, k=k, m=m, h=h,
-                             d=d, c=c, F=F, rtol=spec["rtol"], atol=spec["atol"] * F)
+    run = dual_axis.simulate(
+        "revolving",
+        t,
+        q0=q0,
+        qdot0=qdot0,
+        gamma=gamma,
+        k=k,
+        m=m,
+        h=h,
+        d=d,
+        c=c,
+        F=F,
+        rtol=spec["rtol"],
+        atol=spec["atol"] * F,
+    )
     last = run.t >= settle
     radius = float(np.sqrt(np.mean(run.q[0, last] ** 2 + run.q[1, last] ** 2)))
     ratio = radius * omega_t**2 / (gamma**2 * F)
@@ -111,8 +124,9 @@ def gamma_max(k, c, F, spec, m=device.M, h=device.H, d=device.D):
     for gamma in scan:
         if excess(gamma) > 0:
             if previous is None:
-                raise RuntimeError(f"k={k:g}, c={c:g}, F={F:g}: already outside E at the "
-                                   "lowest scanned frequency")
+                raise RuntimeError(
+                    f"k={k:g}, c={c:g}, F={F:g}: already outside E at the lowest scanned frequency"
+                )
             root = brentq(excess, previous, gamma, xtol=spec["xtol"] * omega_t)
             excess(root)  # the breakdown flag at γ_max itself
             physical = not any(s.broken_down for g, s in solves if g <= root)
@@ -128,9 +142,16 @@ def run_point(k, c, F, spec):
     found = gamma_max(k, c, F, spec, m=m, h=h, d=spec["d"])
     g_dual, g_single = found.gamma_max, float(linearity.gamma_max_exact(omega_t, lam, spec["E"]))
     return {
-        "k": k, "c": c, "F": F, "F_over_h": F / h, "E": spec["E"], "omega_t": omega_t,
-        "lam": lam, "zeta": lam / omega_t,
-        "gamma_max_dual": g_dual, "gamma_max_single": g_single,
+        "k": k,
+        "c": c,
+        "F": F,
+        "F_over_h": F / h,
+        "E": spec["E"],
+        "omega_t": omega_t,
+        "lam": lam,
+        "zeta": lam / omega_t,
+        "gamma_max_dual": g_dual,
+        "gamma_max_single": g_single,
         "relative_difference": None if g_dual is None else (g_dual - g_single) / g_single,
         "physical": found.physical,
         "max_rotation": max(s.max_rotation for g, s in found.solves if g <= (g_dual or math.inf)),

@@ -15,7 +15,8 @@ dissipation function ``Σ c/2 ℓ̇_j²`` and the Euler–Lagrange equations wit
 with partial derivatives), for general prescribed ``f, g, θ`` and ``k1..k4, c``.
 :func:`newton_euler` is an independent route to the same equations, and
 :func:`generate_numeric` turns the equations into NumPy/``math`` functions.  The source report's
-misprints are checked in :mod:`mems_accel.checks.errata`.  Everything expensive is cached: it runs once per process.
+misprints are checked in :mod:`mems_accel.checks.errata`.  Everything expensive is cached:
+it runs once per process.
 """
 
 import functools
@@ -145,8 +146,9 @@ def euler_lagrange(T, U, Rayleigh):
     U depends on q only and T on q̇ only (q enters T nowhere), so ∂L/∂q̇ = ∂T/∂q̇ and
     ∂L/∂q = −∂U/∂q; splitting L this way saves differentiating the square roots twice.
     """
-    return sm.Matrix([T.diff(ui).diff(t) - (T - U).diff(qi) + Rayleigh.diff(ui)
-                      for qi, ui in zip(q, u)])
+    return sm.Matrix(
+        [T.diff(ui).diff(t) - (T - U).diff(qi) + Rayleigh.diff(ui) for qi, ui in zip(q, u)]
+    )
 
 
 @dataclass(frozen=True)
@@ -275,10 +277,20 @@ def check_newton_euler(n_states=20, seed=0):
     worst = 0.0
     for _ in range(n_states):
         # p = [k1..k4, m, h, d, c] with d < h/√2; states near rest, any motion and accelerations.
-        p = [*rng.uniform(1, 20, 4), rng.uniform(0.5, 2), 1.0, rng.uniform(0.1, 0.6),
-             rng.uniform(0, 2)]
-        vals = [rng.uniform(-0.2, 0.2, 3), rng.normal(size=3), rng.normal(size=3),
-                rng.normal(size=9), p]
+        p = [
+            *rng.uniform(1, 20, 4),
+            rng.uniform(0.5, 2),
+            1.0,
+            rng.uniform(0.1, 0.6),
+            rng.uniform(0, 2),
+        ]
+        vals = [
+            rng.uniform(-0.2, 0.2, 3),
+            rng.normal(size=3),
+            rng.normal(size=3),
+            rng.normal(size=9),
+            p,
+        ]
         a, b = np.ravel(el(*vals)), np.ravel(ne(*vals))
         worst = max(worst, np.max(np.abs(a - b)) / np.max(np.abs(b)))
     return worst
@@ -328,4 +340,9 @@ def generate_numeric():
 
 
 # The namespaces generate_numeric() lambdifies each function for (see codegen.save).
-NUMERIC_NAMESPACES = {"mass_matrix": "numpy", "forcing": "math", "lengths": "numpy", "energy": "numpy"}
+NUMERIC_NAMESPACES = {
+    "mass_matrix": "numpy",
+    "forcing": "math",
+    "lengths": "numpy",
+    "energy": "numpy",
+}

@@ -10,8 +10,18 @@ import sympy as sm
 from mems_accel.derivation import dual_axis as da
 from mems_accel.derivation import linearity as lin
 from mems_accel.derivation import single_axis as sa
-from mems_accel.derivation.printing import (HALF, add, checked, equation, latex, mul, neg, over,
-                                            presented, sq)
+from mems_accel.derivation.printing import (
+    HALF,
+    add,
+    checked,
+    equation,
+    latex,
+    mul,
+    neg,
+    over,
+    presented,
+    sq,
+)
 
 # Plain symbols for q₁(t), f(t) and their derivatives, as sa.dotted() prints them.
 Q, QD, QDD = sm.symbols(r"q_1 \dot{q}_1 \ddot{q}_1")
@@ -39,10 +49,12 @@ def _single_energies(d):
     return {
         "kinetic": presented(sm.Symbol("T"), T, sa.dotted(d.T)),
         "potential": presented(sm.Symbol("U"), mul(HALF, k, sq(Q)), sa.dotted(d.U)),
-        "lagrangian": presented(sm.Symbol(r"\mathcal{L}"), add(T, neg(mul(HALF, k, sq(Q)))),
-                                sa.dotted(d.L)),
-        "dissipation": presented(sm.Symbol(r"\mathcal{F}"), mul(HALF, c, sq(QD)),
-                                 sa.dotted(d.Rayleigh)),
+        "lagrangian": presented(
+            sm.Symbol(r"\mathcal{L}"), add(T, neg(mul(HALF, k, sq(Q)))), sa.dotted(d.L)
+        ),
+        "dissipation": presented(
+            sm.Symbol(r"\mathcal{F}"), mul(HALF, c, sq(QD)), sa.dotted(d.Rayleigh)
+        ),
     }
 
 
@@ -60,19 +72,29 @@ def _single_steady(d):
     w, g, lam, F, t = sa.omega0, sa.gamma, sa.lam, sa.F, sa.t
     phi = sm.Symbol(r"\phi")
     amp = over(mul(sq(g), F), sm.sqrt(_d_form(), evaluate=False))
-    steady = mul(over(mul(sq(g), F), _d_form()),
-                 (add(mul(add(sq(w), neg(sq(g))), sm.sin(mul(g, t), evaluate=False)),
-                                        neg(mul(2, lam, g, sm.cos(mul(g, t), evaluate=False))))))
+    steady = mul(
+        over(mul(sq(g), F), _d_form()),
+        (
+            add(
+                mul(add(sq(w), neg(sq(g))), sm.sin(mul(g, t), evaluate=False)),
+                neg(mul(2, lam, g, sm.cos(mul(g, t), evaluate=False))),
+            )
+        ),
+    )
     q_p = sm.Symbol("q_{1p}")
     sine = latex(A_AMP) + latex(sm.sin(add(mul(g, t), neg(phi)), evaluate=False))
     return {
         "amplitude": presented(A_AMP, amp, d.amplitude),
-        "phase": latex(phi) + " = " + latex(sm.Function("arg")(add(add(sq(w), neg(sq(g))),
-                                                                  mul(2, sm.I, lam, g)))),
+        "phase": latex(phi)
+        + " = "
+        + latex(sm.Function("arg")(add(add(sq(w), neg(sq(g))), mul(2, sm.I, lam, g)))),
         "steady_state": latex(q_p) + " = " + sine + " = " + checked(steady, d.q_p),
-        "approximation": latex(q_p) + r" \approx "
-        + checked(mul(F, sq((over(g, w))), sm.sin(mul(g, t), evaluate=False)),
-                  sm.limit(d.q_p * w**2, w, sm.oo) / w**2),
+        "approximation": latex(q_p)
+        + r" \approx "
+        + checked(
+            mul(F, sq((over(g, w))), sm.sin(mul(g, t), evaluate=False)),
+            sm.limit(d.q_p * w**2, w, sm.oo) / w**2,
+        ),
     }
 
 
@@ -81,39 +103,49 @@ def _single_homogeneous(d):
     A, B = sa.C1, sa.C2
     s, wd = sm.sqrt(add(sq(lam), neg(sq(w)))), sm.sqrt(add(sq(w), neg(sq(lam))))
     forms = {
-        "overdamped": add(mul(A, sm.exp(mul(-1, add(lam, s), t), evaluate=False)),
-                          mul(B, sm.exp(mul(-1, add(lam, neg(s)), t), evaluate=False))),
+        "overdamped": add(
+            mul(A, sm.exp(mul(-1, add(lam, s), t), evaluate=False)),
+            mul(B, sm.exp(mul(-1, add(lam, neg(s)), t), evaluate=False)),
+        ),
         "critical": mul((add(A, mul(B, t))), sm.exp(neg(mul(lam, t)), evaluate=False)),
-        "underdamped": mul(sm.exp(neg(mul(lam, t)), evaluate=False), (
-            add(mul(A, sm.sin(mul(wd, t))), mul(B, sm.cos(mul(wd, t)))))),
+        "underdamped": mul(
+            sm.exp(neg(mul(lam, t)), evaluate=False),
+            (add(mul(A, sm.sin(mul(wd, t))), mul(B, sm.cos(mul(wd, t))))),
+        ),
     }
     p0, pd0 = sa.qp0, sa.qpd0
     constants = {
-        "overdamped": (over(add(pd0, mul((add(lam, neg(s))), p0)), mul(2, s)),
-                       neg(over(add(pd0, mul((add(lam, s)), p0)), mul(2, s)))),
+        "overdamped": (
+            over(add(pd0, mul((add(lam, neg(s))), p0)), mul(2, s)),
+            neg(over(add(pd0, mul((add(lam, s)), p0)), mul(2, s))),
+        ),
         "critical": (neg(p0), neg(add(pd0, mul(lam, p0)))),
         "underdamped": (neg(over(add(pd0, mul(lam, p0)), wd)), neg(p0)),
     }
     eqs = {}
     for regime, form in forms.items():
         eqs[f"q_h_{regime}"] = presented(sm.Symbol("q_{1h}"), form, d.q_h[regime])
-        pair = [presented(sym, value, d.constants[regime][sym])
-                for sym, value in zip((A, B), constants[regime])]
+        pair = [
+            presented(sym, value, d.constants[regime][sym])
+            for sym, value in zip((A, B), constants[regime])
+        ]
         eqs[f"constants_{regime}"] = r",\qquad ".join(pair)
     return eqs
 
 
 def _single_resonance(d):
     w, g, lam, F = sa.omega0, sa.gamma, sa.lam, sa.F
-    dA = over(mul(2, F, g, (add(sm.Pow(w, 4), neg(mul((
-        add(sq(w), neg(mul(2, sq(lam))))), sq(g)))))), sm.Pow(_d_form(), sm.Rational(3, 2),
-                                                              evaluate=False))
+    dA = over(
+        mul(2, F, g, (add(sm.Pow(w, 4), neg(mul((add(sq(w), neg(mul(2, sq(lam))))), sq(g)))))),
+        sm.Pow(_d_form(), sm.Rational(3, 2), evaluate=False),
+    )
     g3 = over(sq(w), sm.sqrt(add(sq(w), neg(mul(2, sq(lam))))))
     lim_w = sm.Limit(over(mul(sq(w), A_AMP), sq(g)), w, sm.oo)
     return {
         "dA_dgamma": presented(sm.Derivative(A_AMP, g), dA, d.dA_dgamma),
         "resonance": latex(sm.Symbol(r"\gamma_{2,3}")) + r" = \mp " + checked(g3, d.resonance),
-        "limit_gamma": latex(sm.Limit(A_AMP, g, sm.oo)) + " = "
+        "limit_gamma": latex(sm.Limit(A_AMP, g, sm.oo))
+        + " = "
         + latex(sm.limit(d.amplitude, g, sm.oo)),
         "limit_omega0": latex(lim_w) + " = " + latex(sm.limit(d.amplitude * w**2 / g**2, w, sm.oo)),
     }
@@ -122,8 +154,14 @@ def _single_resonance(d):
 def single_axis():
     """LaTeX of every single-axis equation the report prints, keyed by name."""
     d = sa.derive()
-    return {"euler_lagrange": _generic_el(), **_single_energies(d), **_single_motion(d),
-            **_single_steady(d), **_single_homogeneous(d), **_single_resonance(d)}
+    return {
+        "euler_lagrange": _generic_el(),
+        **_single_energies(d),
+        **_single_motion(d),
+        **_single_steady(d),
+        **_single_homogeneous(d),
+        **_single_resonance(d),
+    }
 
 
 # --- dual axis --------------------------------------------------------------------------------
@@ -151,12 +189,16 @@ def _dual_geometry():
     inside = offset + d * _column(theta + q3 + _PSI) - h / sm.sqrt(2) * _column(theta + _PSI)
     checked(sm.Matrix([0, 0]), (inside - (alpha - beta)).applyfunc(sm.expand))
     return {
-        "r_cm": r"\underline{r}_\mathrm{cm} = " + checked(r_cm, da.to_plain(da.position_of_centre())),
+        "r_cm": r"\underline{r}_\mathrm{cm} = "
+        + checked(r_cm, da.to_plain(da.position_of_centre())),
         "alpha": r"\underline{\alpha}_j = \underline{r}_\mathrm{cm} + " + scaled_mass,
         "beta": r"\underline{\beta}_j = " + latex(sm.Matrix([f, g])) + " + " + scaled_box,
         "psi": r"\psi_j \in \left\{" + ", ".join(latex(p) for p in da.PSI) + r"\right\}",
         # Two aligned lines: on one, the spring length would overflow the text block.
-        "ell": [r"\ell_j &= \left\| \underline{\alpha}_j - \underline{\beta}_j \right\|", "&= " + ell],
+        "ell": [
+            r"\ell_j &= \left\| \underline{\alpha}_j - \underline{\beta}_j \right\|",
+            "&= " + ell,
+        ],
     }
 
 
@@ -165,8 +207,10 @@ def _dual_energies(d_):
     u1, u2, u3 = da.QDOT
     m, d, h, c = da.m, da.d, da.h, da.c
     inertia = over(mul(m, sq(d)), 3)
-    T = add(mul(HALF, m, sm.UnevaluatedExpr(add(sq(add(fd, u1)), sq(add(gd, u2))))),
-            mul(HALF, inertia, sq(add(thd, u3))))
+    T = add(
+        mul(HALF, m, sm.UnevaluatedExpr(add(sq(add(fd, u1)), sq(add(gd, u2))))),
+        mul(HALF, inertia, sq(add(thd, u3))),
+    )
     j = sm.Symbol("j")
     ell = sm.Indexed(sm.Symbol(r"\ell"), j)
     k_j = sm.Indexed(sm.Symbol("k"), j)
@@ -180,8 +224,12 @@ def _dual_energies(d_):
     F = sm.Sum(mul(HALF, c, sq(rate)), (j, 1, 4))
     ell_t = [sm.Function(f"ell{i}")(da.t) for i in range(1, 5)]
     rates = {sm.Indexed(sm.Symbol(r"\dot{\ell}"), i + 1): sm.Symbol(f"r{i}") for i in range(4)}
-    checked(F.doit().xreplace(rates), da.rayleigh_dissipation(ell_t).xreplace(
-        {l.diff(da.t): sm.Symbol(f"r{i}") for i, l in enumerate(ell_t)}))
+    checked(
+        F.doit().xreplace(rates),
+        da.rayleigh_dissipation(ell_t).xreplace(
+            {ell.diff(da.t): sm.Symbol(f"r{i}") for i, ell in enumerate(ell_t)}
+        ),
+    )
     return {
         "kinetic": presented(sm.Symbol("T"), T, da.to_plain(d_.T)),
         "potential": "U = " + latex(U),
@@ -201,7 +249,11 @@ def _dual_motion(d_):
     dynamic_U = sm.Function("U")(*da.q, da.theta)
     dynamic_F = sm.Function(r"\mathcal{F}")(*da.q, *da.u, da.theta, da.theta.diff(da.t))
     residuals = da.to_plain(da.euler_lagrange(d_.T, dynamic_U, dynamic_F))
-    inertial = [mul(m, add(fdd, a1)), mul(m, add(gdd, a2)), mul(over(mul(m, sq(d)), 3), add(thdd, a3))]
+    inertial = [
+        mul(m, add(fdd, a1)),
+        mul(m, add(gdd, a2)),
+        mul(over(mul(m, sq(d)), 3), add(thdd, a3)),
+    ]
     eqs = {}
     for i, (qi, ui) in enumerate(zip(da.Q, da.QDOT)):
         lhs = add(inertial[i], sm.Derivative(U_f, qi), sm.Derivative(F_f, ui))
@@ -220,8 +272,12 @@ def _dual_linear(d_):
     return {
         "mass_matrix": "M = " + latex(M),
         "stiffness": r"K = \left.\frac{\partial^2 U}{\partial q_i \partial q_k}\right|_{q=0} = "
-        + latex(sm.S.Half) + " " + checked(inside, 2 * K),
-        "omega_squared": r"\omega^2 \in \left\{" + ", ".join(latex(w) for w in omega2) + r"\right\}",
+        + latex(sm.S.Half)
+        + " "
+        + checked(inside, 2 * K),
+        "omega_squared": r"\omega^2 \in \left\{"
+        + ", ".join(latex(w) for w in omega2)
+        + r"\right\}",
     }
 
 
@@ -250,8 +306,10 @@ def nomenclature():
     """
     zeta, Q = sm.symbols(r"zeta Q")
     rows = [
-        (sa.m, "proof mass", "kg"), (sa.k, "spring constant (single axis)", "N/m"),
-        (sa.c, "damping constant", "N s/m"), (sa.h, "packaging width", "m"),
+        (sa.m, "proof mass", "kg"),
+        (sa.k, "spring constant (single axis)", "N/m"),
+        (sa.c, "damping constant", "N s/m"),
+        (sa.h, "packaging width", "m"),
         (sa.omega0, "natural frequency, $\\sqrt{k/m}$", "rad/s"),
         (sa.lam, "damping coefficient, $c/(2m)$", "1/s"),
         (zeta, "damping ratio, $\\lambda/\\omega_0$", "1"),

@@ -52,7 +52,6 @@ class ReportPrinter(LatexPrinter):
         return super()._print_Derivative(expr)
 
 
-
 def latex(expr):
     return ReportPrinter().doprint(expr)
 
@@ -68,7 +67,9 @@ def equal(a, b):
 def presented(lhs, form, derived):
     """``lhs = form`` in LaTeX, once `form` is proved equal to `derived`; raises otherwise."""
     if not equal(form, derived):
-        raise AssertionError(f"the printed form of {lhs} differs from the derivation: {form} vs {derived}")
+        raise AssertionError(
+            f"the printed form of {lhs} differs from the derivation: {form} vs {derived}"
+        )
     return latex(lhs) + " = " + latex(form)
 
 

@@ -130,10 +130,22 @@ def derive():
     constants = {regime: _constants(expr) for regime, expr in q_h.items()}
     dA, points, gamma3 = _stationary_points(amplitude)
     return SingleAxis(
-        T=T, U=U, L=L, Rayleigh=Rayleigh, eom=eom, eom_normal=eom_normal, forcing=forcing,
-        Z=Z, amplitude=amplitude, phase_arg=op, q_p=q_p,
-        q_h=q_h, constants=constants, dA_dgamma=dA,
-        stationary_points=points, resonance=gamma3,
+        T=T,
+        U=U,
+        L=L,
+        Rayleigh=Rayleigh,
+        eom=eom,
+        eom_normal=eom_normal,
+        forcing=forcing,
+        Z=Z,
+        amplitude=amplitude,
+        phase_arg=op,
+        q_p=q_p,
+        q_h=q_h,
+        constants=constants,
+        dA_dgamma=dA,
+        stationary_points=points,
+        resonance=gamma3,
     )
 
 
@@ -162,7 +174,10 @@ def source_forms():
             "critical": {C1: -qp0, C2: lam * (-qp0) - qpd0},
             "underdamped": {C1: (lam * B_under - qpd0) / w, C2: B_under},
         },
-        "dA_eq35": 2 * F * gamma * (2 * gamma**2 * lam**2 - gamma**2 * omega0**2 + omega0**4)
+        "dA_eq35": 2
+        * F
+        * gamma
+        * (2 * gamma**2 * lam**2 - gamma**2 * omega0**2 + omega0**4)
         / (gamma**4 + 4 * gamma**2 * lam**2 - 2 * gamma**2 * omega0**2 + omega0**4)
         ** sm.Rational(3, 2),
         "gamma3_eq37": sm.sqrt(omega0**4 / (omega0**2 - 2 * lam**2)),
@@ -188,7 +203,9 @@ def _constants_checks(d, printed):
         rows.append(_check(f"constants_{regime}", f"eq (29)-(34): constants, {regime}", residual))
         full = (d.q_h[regime] + d.q_p).subs(derived).subs(at_rest)
         start = full.subs(t, 0) ** 2 + full.diff(t).subs(t, 0) ** 2
-        rows.append(_check(f"at_rest_{regime}", f"the {regime} complete solution starts at rest", start))
+        rows.append(
+            _check(f"at_rest_{regime}", f"the {regime} complete solution starts at rest", start)
+        )
     return rows
 
 
@@ -198,9 +215,17 @@ def _homogeneous_checks(d, printed):
         residual = operator(q_h)
         if regime == "critical":
             residual = residual.subs(omega0, lam)
-        rows.append(_check(f"q_h_{regime}", f"eq (23)-(25): {regime} solves the homogeneous ODE", residual))
-    rows.append(_check("q_h_eq25_as_printed", "eq (25) as printed (no t) does not solve it",
-                       operator(printed["q_h_eq25"]), expect_zero=False))
+        rows.append(
+            _check(f"q_h_{regime}", f"eq (23)-(25): {regime} solves the homogeneous ODE", residual)
+        )
+    rows.append(
+        _check(
+            "q_h_eq25_as_printed",
+            "eq (25) as printed (no t) does not solve it",
+            operator(printed["q_h_eq25"]),
+            expect_zero=False,
+        )
+    )
     return rows
 
 
@@ -209,8 +234,11 @@ def _limit_checks(d):
     phi = sm.atan(sm.im(d.phase_arg) / sm.re(d.phase_arg))
     return [
         _check("limit_gamma_inf", "eq (38): A -> F as gamma -> oo", sm.limit(A_, gamma, sm.oo) - F),
-        _check("limit_omega0_inf", "eq (39): A omega0^2/gamma^2 -> F as omega0 -> oo",
-               sm.limit(A_ * omega0**2 / gamma**2, omega0, sm.oo) - F),
+        _check(
+            "limit_omega0_inf",
+            "eq (39): A omega0^2/gamma^2 -> F as omega0 -> oo",
+            sm.limit(A_ * omega0**2 / gamma**2, omega0, sm.oo) - F,
+        ),
         _check("limit_phase", "phi -> 0 as omega0 -> oo", sm.limit(phi, omega0, sm.oo)),
     ]
 
@@ -225,30 +253,57 @@ def checks():
     cos_phi, sin_phi = sm.re(op) / sm.Abs(op), sm.im(op) / sm.Abs(op)
     source_eom = euler_lagrange(printed["T_eq3"] - d.U, d.Rayleigh, q)
     rows = [
-        _check("eom", "eq (6)-(7): Euler-Lagrange with dissipation",
-               d.eom_normal - printed["eom_eq6"]),
-        _check("eom_without_fdot2", "eq (3): dropping m fdot^2/2 leaves the equation unchanged",
-               source_eom - d.eom),
-        _check("T_difference", "eq (3): T minus the source report's T is free of q",
-               (d.T - printed["T_eq3"]).diff(q) + (d.T - printed["T_eq3"]).diff(qd)),
+        _check(
+            "eom", "eq (6)-(7): Euler-Lagrange with dissipation", d.eom_normal - printed["eom_eq6"]
+        ),
+        _check(
+            "eom_without_fdot2",
+            "eq (3): dropping m fdot^2/2 leaves the equation unchanged",
+            source_eom - d.eom,
+        ),
+        _check(
+            "T_difference",
+            "eq (3): T minus the source report's T is free of q",
+            (d.T - printed["T_eq3"]).diff(q) + (d.T - printed["T_eq3"]).diff(qd),
+        ),
         _check("steady_state", "eq (26): q_p solves the driven ODE", operator(d.q_p) - d.forcing),
-        _check("amplitude", "eq (27): |Z| is the printed amplitude",
-               A_ - gamma**2 * F / sm.sqrt((omega0**2 - gamma**2) ** 2 + (2 * lam * gamma) ** 2)),
-        _check("phase", "eq (26), (28): q_p = A sin(gamma t - phi)",
-               A_ * (sm.sin(gamma * t) * cos_phi - sm.cos(gamma * t) * sin_phi) - d.q_p),
+        _check(
+            "amplitude",
+            "eq (27): |Z| is the printed amplitude",
+            A_ - gamma**2 * F / sm.sqrt((omega0**2 - gamma**2) ** 2 + (2 * lam * gamma) ** 2),
+        ),
+        _check(
+            "phase",
+            "eq (26), (28): q_p = A sin(gamma t - phi)",
+            A_ * (sm.sin(gamma * t) * cos_phi - sm.cos(gamma * t) * sin_phi) - d.q_p,
+        ),
         *_homogeneous_checks(d, printed),
         *_constants_checks(d, printed),
-        _check("dA_dgamma", "eq (35): derivative of the amplitude",
-               d.dA_dgamma - printed["dA_eq35"]),
-        _check("resonance", "eq (37): gamma_3, where omega0^2 - 2 lambda^2 = s^2 > 0",
-               (d.resonance - printed["gamma3_eq37"]).subs(omega0, sm.sqrt(2 * lam**2 + _s**2))),
+        _check(
+            "dA_dgamma", "eq (35): derivative of the amplitude", d.dA_dgamma - printed["dA_eq35"]
+        ),
+        _check(
+            "resonance",
+            "eq (37): gamma_3, where omega0^2 - 2 lambda^2 = s^2 > 0",
+            (d.resonance - printed["gamma3_eq37"]).subs(omega0, sm.sqrt(2 * lam**2 + _s**2)),
+        ),
         *_limit_checks(d),
-        _check("lagrangian_has_U", "eq (4): T - L is the spring energy, not zero", d.T - d.L,
-               expect_zero=False),
-        _check("phase_range", "eq (28): Im of the phase argument is positive, so phi lies in (0, pi)",
-               sm.Integer(int(bool(sm.im(op).is_positive))) - 1),
-        _check("eom_free_of_h", "the equation of motion does not contain h",
-               sm.Integer(int(sm.simplify(d.eom).has(h)))),
+        _check(
+            "lagrangian_has_U",
+            "eq (4): T - L is the spring energy, not zero",
+            d.T - d.L,
+            expect_zero=False,
+        ),
+        _check(
+            "phase_range",
+            "eq (28): Im of the phase argument is positive, so phi lies in (0, pi)",
+            sm.Integer(int(bool(sm.im(op).is_positive))) - 1,
+        ),
+        _check(
+            "eom_free_of_h",
+            "the equation of motion does not contain h",
+            sm.Integer(int(sm.simplify(d.eom).has(h))),
+        ),
     ]
     return rows
 
@@ -265,5 +320,3 @@ def dotted(expr):
     for old in sorted(subs, key=lambda e: -sm.count_ops(e)):  # highest derivative first
         expr = expr.subs(old, subs[old])
     return expr
-
-

@@ -67,8 +67,12 @@ class Layout:
         """(x_min, x_max, y_min, y_max) of the drawing, boxes included, margin not [in]."""
         xy = np.array(list(self.centre.values()))
         half = np.array(self.box) / 2
-        return (xy[:, 0].min() - half[0], xy[:, 0].max() + half[0],
-                xy[:, 1].min() - half[1], xy[:, 1].max() + half[1])
+        return (
+            xy[:, 0].min() - half[0],
+            xy[:, 0].max() + half[0],
+            xy[:, 1].min() - half[1],
+            xy[:, 1].max() + half[1],
+        )
 
 
 def _sugiyama(nodes, edges):
@@ -115,7 +119,8 @@ def layout(nodes, edges):
         for e, ctrl in sugiyama.ctrls.items():
             slots[e.v[0].data, e.v[1].data] = [
                 (ctrl[r].view.xy[1], -(ctrl[r].view.xy[0] - min(rows) + offset))
-                for r in sorted(ctrl)[1:-1]]
+                for r in sorted(ctrl)[1:-1]
+            ]
         offset += max(rows) - min(rows) + BOX[1] + ROW_GAP
     ports = _ports(centre, edges, slots)
     paths = {}
@@ -163,16 +168,42 @@ def draw(ax, nodes, edges, labels=None):
     drawn = layout(nodes, edges)
     for path in drawn.paths.values():
         ax.plot(path[:-1, 0], path[:-1, 1], color="0.55", lw=0.7, solid_capstyle="butt")
-        ax.annotate("", path[-1], path[-2], arrowprops={
-            "arrowstyle": "-|>,head_length=0.35,head_width=0.18", "color": "0.55", "lw": 0.7,
-            "shrinkA": 0, "shrinkB": 0})
+        ax.annotate(
+            "",
+            path[-1],
+            path[-2],
+            arrowprops={
+                "arrowstyle": "-|>,head_length=0.35,head_width=0.18",
+                "color": "0.55",
+                "lw": 0.7,
+                "shrinkA": 0,
+                "shrinkB": 0,
+            },
+        )
     w, h = drawn.box
     for node, (x, y) in drawn.centre.items():
-        ax.add_patch(FancyBboxPatch((x - w / 2, y - h / 2), w, h, facecolor="#e8eef7",
-                                    boxstyle="round,pad=0,rounding_size=0.04",
-                                    edgecolor="#1f4e9c", lw=0.9, zorder=2))
-        ax.text(x, y, labels.get(nodes[node], label(nodes[node])), ha="center", va="center",
-                fontsize=7, zorder=3, linespacing=1.1)
+        ax.add_patch(
+            FancyBboxPatch(
+                (x - w / 2, y - h / 2),
+                w,
+                h,
+                facecolor="#e8eef7",
+                boxstyle="round,pad=0,rounding_size=0.04",
+                edgecolor="#1f4e9c",
+                lw=0.9,
+                zorder=2,
+            )
+        )
+        ax.text(
+            x,
+            y,
+            labels.get(nodes[node], label(nodes[node])),
+            ha="center",
+            va="center",
+            fontsize=7,
+            zorder=3,
+            linespacing=1.1,
+        )
     x0, x1, y0, y1 = drawn.extent()
     ax.set_xlim(x0 - MARGIN, x1 + MARGIN)
     ax.set_ylim(y0 - MARGIN, y1 + MARGIN)

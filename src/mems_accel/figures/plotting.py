@@ -37,29 +37,47 @@ def darker(color, factor=0.55):
 
 def style_key(solid="complete solution", dashed="steady state"):
     """Legend handles that explain the line styles, in black: solid, then dashed."""
-    return [Line2D([], [], color="0.15", label=solid),
-            Line2D([], [], color="0.15", ls="--", lw=1.3, label=dashed)]
+    return [
+        Line2D([], [], color="0.15", label=solid),
+        Line2D([], [], color="0.15", ls="--", lw=1.3, label=dashed),
+    ]
 
 
 def note(ax, text):
     """Write `text` in a box in the panel's upper-left corner."""
-    ax.text(0.03, 0.97, text, transform=ax.transAxes, va="top", ha="left", fontsize=7,
-            bbox={"boxstyle": "round", "facecolor": "white", "edgecolor": "0.6", "alpha": 0.9})
+    ax.text(
+        0.03,
+        0.97,
+        text,
+        transform=ax.transAxes,
+        va="top",
+        ha="left",
+        fontsize=7,
+        bbox={"boxstyle": "round", "facecolor": "white", "edgecolor": "0.6", "alpha": 0.9},
+    )
 
 
-COORDS = ((r"$q_1$ [m]", r"$\dot q_1$ [m/s]"), (r"$q_2$ [m]", r"$\dot q_2$ [m/s]"),
-          (r"$q_3$ [rad]", r"$\dot q_3$ [rad/s]"))
+COORDS = (
+    (r"$q_1$ [m]", r"$\dot q_1$ [m/s]"),
+    (r"$q_2$ [m]", r"$\dot q_2$ [m/s]"),
+    (r"$q_3$ [rad]", r"$\dot q_3$ [rad/s]"),
+)
 
 
 def dual_axis_phase_portraits(result, width=7.2, height=2.6):
     """q₁, q₂, q₃ against their rates; the part after a breakdown is drawn grey, labelled."""
     fig, axes = style.figure(1, 3, figsize=(width, height))
-    stop = result.t.size if result.breakdown_time is None else int(
-        (result.t < result.breakdown_time).sum()) + 1
+    stop = (
+        result.t.size
+        if result.breakdown_time is None
+        else int((result.t < result.breakdown_time).sum()) + 1
+    )
     for i, (ax, (xl, yl)) in enumerate(zip(axes, COORDS)):
         ax.plot(result.q[i, :stop], result.qdot[i, :stop], color="C0", lw=0.9)
         if stop < result.t.size:
-            ax.plot(result.q[i, stop - 1:], result.qdot[i, stop - 1:], color="0.6", lw=0.6, ls="--")
+            ax.plot(
+                result.q[i, stop - 1 :], result.qdot[i, stop - 1 :], color="0.6", lw=0.6, ls="--"
+            )
         ax.plot(result.q[i, 0], result.qdot[i, 0], "k.", ms=4)
         ax.set_xlabel(xl)
         ax.set_ylabel(yl)

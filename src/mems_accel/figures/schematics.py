@@ -3,6 +3,7 @@
 import numpy as np
 from matplotlib.patches import Circle, Polygon, Rectangle
 
+
 def zigzag(x0, x1, y, turns=6, amplitude=0.06):
     """Points of a spring drawn from (x0, y) to (x1, y)."""
     s = np.linspace(0.0, 1.0, 2 * turns + 3)
@@ -32,8 +33,12 @@ def draw_single_axis(ax, h=1.0, f=0.0, q1=0.15):
     ax.annotate(r"$k$", (0.5 * (wall + mass_x), 0.1), ha="center", fontsize=9, color="C0")
     ax.annotate(r"$c$", (mass_x - 0.23, -0.3), ha="center", fontsize=9, color="C3")
     ax.annotate(r"$M$", (wall + 0.06, 0.2), fontsize=9, color="0.3")
-    ax.annotate("", (f + 0.75 * h, -0.62), (f + 0.55 * h, -0.62),
-                arrowprops={"arrowstyle": "->", "color": "0.2"})
+    ax.annotate(
+        "",
+        (f + 0.75 * h, -0.62),
+        (f + 0.55 * h, -0.62),
+        arrowprops={"arrowstyle": "->", "color": "0.2"},
+    )
     ax.annotate(r"$x$", (f + 0.77 * h, -0.64), fontsize=9)
     ax.set_aspect("equal")
     ax.set_xlim(f - 0.65 * h, f + 0.85 * h)
@@ -106,23 +111,51 @@ def annotate_dual_axis(ax, alpha, beta, packaging_centre):
     centre = alpha.mean(axis=1)
     for j in range(4):
         for name, points in (("alpha", alpha), ("beta", beta)):
-            ax.annotate(rf"$\{name}_{j + 1}$", points[:, j], textcoords="offset points",
-                        xytext=(3, 3), fontsize=8)
+            ax.annotate(
+                rf"$\{name}_{j + 1}$",
+                points[:, j],
+                textcoords="offset points",
+                xytext=(3, 3),
+                fontsize=8,
+            )
     ax.plot(*centre, "o", color="C0", ms=3, zorder=4)
     ax.annotate("", centre, fg, arrowprops={"arrowstyle": "->", "color": "C0", "lw": 0.9})
-    label_box = {"boxstyle": "round,pad=0.15", "facecolor": "white", "edgecolor": "none",
-                 "alpha": 0.8}
-    ax.annotate(r"$(f + q_1,\ g + q_2)$", centre, textcoords="offset points", xytext=(-34, 8),
-                fontsize=8, color="C0", bbox=label_box)
-    ax.annotate(r"$(f, g)$", fg, textcoords="offset points", xytext=(-32, 4), fontsize=8,
-                bbox=label_box)
+    label_box = {
+        "boxstyle": "round,pad=0.15",
+        "facecolor": "white",
+        "edgecolor": "none",
+        "alpha": 0.8,
+    }
+    ax.annotate(
+        r"$(f + q_1,\ g + q_2)$",
+        centre,
+        textcoords="offset points",
+        xytext=(-34, 8),
+        fontsize=8,
+        color="C0",
+        bbox=label_box,
+    )
+    ax.annotate(
+        r"$(f, g)$", fg, textcoords="offset points", xytext=(-32, 4), fontsize=8, bbox=label_box
+    )
     size = np.ptp(beta, axis=1).max()
     origin = beta.min(axis=1) - size * np.array([0.45, 0.3])  # O below, left of the packaging
     for tip, name in ((origin + (0.25 * size, 0), "$x$"), (origin + (0, 0.25 * size), "$y$")):
         ax.annotate("", tip, origin, arrowprops={"arrowstyle": "->", "color": "0.2", "lw": 0.8})
         ax.annotate(name, tip, textcoords="offset points", xytext=(2, 2), fontsize=9)
-    ax.annotate("", fg, origin, arrowprops={"arrowstyle": "->", "color": "0.5", "lw": 0.7,
-                                            "ls": "--", "shrinkA": 0, "shrinkB": 3})
+    ax.annotate(
+        "",
+        fg,
+        origin,
+        arrowprops={
+            "arrowstyle": "->",
+            "color": "0.5",
+            "lw": 0.7,
+            "ls": "--",
+            "shrinkA": 0,
+            "shrinkB": 3,
+        },
+    )
     ax.annotate("$O$", origin, textcoords="offset points", xytext=(-10, -10), fontsize=9)
     ax.set_xlim(origin[0] - 0.08 * size, beta[0].max() + 0.12 * size)
     ax.set_ylim(origin[1] - 0.1 * size, beta[1].max() + 0.1 * size)

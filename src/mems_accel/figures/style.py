@@ -29,8 +29,11 @@ def savefig(fig, path):
     """Write `fig` to `path` without run-specific metadata, atomically; return the path."""
     path = Path(path)
     buffer = io.BytesIO()
-    fig.savefig(buffer, format=path.suffix.lstrip(".").lower(),
-                metadata=_NO_METADATA.get(path.suffix.lower(), {}))
+    fig.savefig(
+        buffer,
+        format=path.suffix.lstrip(".").lower(),
+        metadata=_NO_METADATA.get(path.suffix.lower(), {}),
+    )
     return atomic_write(path, buffer.getvalue())
 
 

@@ -30,8 +30,9 @@ EMPTY_NOTEBOOK = '# %% tags=["parameters"]\nparams, inputs, outputs = {}, {}, {}
 
 def _wall(cmd, cwd, env=None):
     start = time.perf_counter()
-    subprocess.run(cmd, cwd=cwd, env=env, check=True,
-                   stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+    subprocess.run(
+        cmd, cwd=cwd, env=env, check=True, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL
+    )
     return time.perf_counter() - start
 
 
@@ -63,9 +64,12 @@ def notebook_overhead(runs):
     tmp = Path(tempfile.mkdtemp(prefix="mems-accel-bench-"))
     source = tmp / "empty.py"
     source.write_text(EMPTY_NOTEBOOK)
-    runner = [sys.executable, "-c",
-              "from mems_accel.pipeline.notebook import execute; "
-              f"execute({str(source)!r}, {{}}, {{}}, {{}}, {str(tmp / 'e.ipynb')!r}, {str(tmp / 'e.html')!r})"]
+    runner = [
+        sys.executable,
+        "-c",
+        "from mems_accel.pipeline.notebook import execute; "
+        f"execute({str(source)!r}, {{}}, {{}}, {{}}, {str(tmp / 'e.ipynb')!r}, {str(tmp / 'e.html')!r})",
+    ]
     script = [sys.executable, str(source)]
     pairs = [(_wall(runner, tmp), _wall(script, tmp)) for _ in range(runs)]
     shutil.rmtree(tmp)
@@ -80,8 +84,9 @@ def dual_axis_rhs(runs):
 
     p = dual_axis.parameters()
     x = np.array([0.05, -0.02, 0.1, 0.3, -0.1, 0.2])
-    rhs = {name: dual_axis.make_rhs("revolving", 1.0, backend=name)
-           for name in ("generated", "numpy")}
+    rhs = {
+        name: dual_axis.make_rhs("revolving", 1.0, backend=name) for name in ("generated", "numpy")
+    }
     per_call = {}
     for name, f in rhs.items():
         samples = []
@@ -92,14 +97,24 @@ def dual_axis_rhs(runs):
             samples.append((time.perf_counter() - start) / 2000)
         per_call[name] = samples
     t = np.linspace(0.0, 20.0, 2001)
-    reference = solve_ivp(rhs["generated"], (0, 20), np.zeros(6), method="DOP853", t_eval=t, args=(p,),
-                          rtol=1e-13, atol=1e-14).y
+    reference = solve_ivp(
+        rhs["generated"],
+        (0, 20),
+        np.zeros(6),
+        method="DOP853",
+        t_eval=t,
+        args=(p,),
+        rtol=1e-13,
+        atol=1e-14,
+    ).y
     solves, errors = {}, {}
     for name, f in rhs.items():
         samples = []
         for _ in range(runs):
             start = time.perf_counter()
-            sol = solve_ivp(f, (0, 20), np.zeros(6), method="DOP853", t_eval=t, args=(p,), rtol=1e-8, atol=1e-10)
+            sol = solve_ivp(
+                f, (0, 20), np.zeros(6), method="DOP853", t_eval=t, args=(p,), rtol=1e-8, atol=1e-10
+            )
             samples.append(time.perf_counter() - start)
         solves[name], errors[name] = samples, float(np.max(np.abs(sol.y - reference)))
     return per_call, solves, errors
@@ -112,23 +127,33 @@ def _med(xs):
 def table(cold, noop, rules, runner, script, per_call, solves, errors):
     """The results as Markdown."""
     overhead = [a - b for a, b in zip(runner, script)]
-    rows = [("cold build (clean copy, 2 cores)", cold, TARGETS["cold build"]),
-            ("no-op rebuild", noop, TARGETS["no-op rebuild"]),
-            ("notebook overhead (runner − script)", overhead, TARGETS["notebook overhead"])]
+    rows = [
+        ("cold build (clean copy, 2 cores)", cold, TARGETS["cold build"]),
+        ("no-op rebuild", noop, TARGETS["no-op rebuild"]),
+        ("notebook overhead (runner − script)", overhead, TARGETS["notebook overhead"]),
+    ]
     lines = ["| measurement | median [s] | min–max [s] | target [s] |", "|---|---:|---:|---:|"]
     for label, xs, target in rows:
         if xs:
-            lines.append(f"| {label} | {_med(xs):.2f} | {min(xs):.2f}–{max(xs):.2f} | ≤ {target:g} |")
+            lines.append(
+                f"| {label} | {_med(xs):.2f} | {min(xs):.2f}–{max(xs):.2f} | ≤ {target:g} |"
+            )
     g, n = _med(per_call["generated"]), _med(per_call["numpy"])
-    lines += ["", "| dual axis, revolving, γ = 1 | generated (SymPy) | hand-written NumPy | ratio |",
-              "|---|---:|---:|---:|",
-              f"| right-hand side, one call [µs] | {1e6 * g:.1f} | {1e6 * n:.1f} | {g / n:.2f} |",
-              f"| solve t ∈ [0, 20], rtol 1e-8 [s] | {_med(solves['generated']):.3f} | {_med(solves['numpy']):.3f} "
-              f"| {_med(solves['generated']) / _med(solves['numpy']):.2f} |",
-              f"| max error against rtol 1e-13 | {errors['generated']:.1e} | {errors['numpy']:.1e} | |"]
+    lines += [
+        "",
+        "| dual axis, revolving, γ = 1 | generated (SymPy) | hand-written NumPy | ratio |",
+        "|---|---:|---:|---:|",
+        f"| right-hand side, one call [µs] | {1e6 * g:.1f} | {1e6 * n:.1f} | {g / n:.2f} |",
+        f"| solve t ∈ [0, 20], rtol 1e-8 [s] | {_med(solves['generated']):.3f} | {_med(solves['numpy']):.3f} "
+        f"| {_med(solves['generated']) / _med(solves['numpy']):.2f} |",
+        f"| max error against rtol 1e-13 | {errors['generated']:.1e} | {errors['numpy']:.1e} | |",
+    ]
     if rules:
         lines += ["", "| rule (cold build) | wall [s] |", "|---|---:|"]
-        lines += [f"| {name} | {secs:.2f} |" for name, secs in sorted(rules.items(), key=lambda kv: -kv[1])]
+        lines += [
+            f"| {name} | {secs:.2f} |"
+            for name, secs in sorted(rules.items(), key=lambda kv: -kv[1])
+        ]
     return "\n".join(lines) + "\n"
 
 
@@ -143,8 +168,10 @@ def main(argv=None):
     runner, script = notebook_overhead(args.runs)
     per_call, solves, errors = dual_axis_rhs(args.runs)
     text = table(cold, noop, rules, runner, script, per_call, solves, errors)
-    header = (f"# Benchmarks\n\nMedians of {args.runs} runs on {os.cpu_count()} cores, written by "
-              "`.venv/bin/python -m mems_accel.pipeline.bench`.\n\n")
+    header = (
+        f"# Benchmarks\n\nMedians of {args.runs} runs on {os.cpu_count()} cores, written by "
+        "`.venv/bin/python -m mems_accel.pipeline.bench`.\n\n"
+    )
     (paths.checkout() / paths.PAPER / "benchmarks.md").write_text(header + text)
     print(text)
     return 0

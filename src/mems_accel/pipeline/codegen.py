@@ -38,8 +38,13 @@ def source_key(module_file):
 
 def save(path, key, functions):
     """Write `functions` ({name: (lambdified function, "math" or "numpy")}) to `path`."""
-    data = {"key": key, "functions": {name: {"namespace": ns, "source": inspect.getsource(fn)}
-                                      for name, (fn, ns) in functions.items()}}
+    data = {
+        "key": key,
+        "functions": {
+            name: {"namespace": ns, "source": inspect.getsource(fn)}
+            for name, (fn, ns) in functions.items()
+        },
+    }
     atomic_write(path, json.dumps(data, indent=1, sort_keys=True))
 
 
@@ -83,8 +88,9 @@ def load_dual_axis(path, required=True):
     model = load(path, source_key(DUAL_AXIS_DERIVATION))
     if model is None and required:
         state = "is stale" if Path(path).exists() else "does not exist"
-        raise StaleCache(f"generated dual-axis code {path} {state}; the dual-axis derivation "
-                         "step writes it")
+        raise StaleCache(
+            f"generated dual-axis code {path} {state}; the dual-axis derivation step writes it"
+        )
     if model is not None:
         dual_axis.use_generated(model)
     return dual_axis.numeric()

@@ -84,7 +84,7 @@ def typed(value):
 
 
 class Sources:
-    """Where each key of a merged configuration was last set: a file and line, or the command line."""
+    """Where each key of a merged configuration was last set: a file line, or the command line."""
 
     def __init__(self):
         self._files = []  # (path, {key path: line}), in the order laid over each other
@@ -119,8 +119,9 @@ def load_layers(files, overrides, schema):
     for path in files:
         layer = read_yaml(path)
         if not isinstance(layer, dict):
-            raise ConfigError(f"{path}: the top level must be a mapping of sections, "
-                              f"got {type(layer).__name__}")
+            raise ConfigError(
+                f"{path}: the top level must be a mapping of sections, got {type(layer).__name__}"
+            )
         sources.add_file(path, layer)
         data = merge(data, layer)
     overrides = typed(dict(overrides))
@@ -133,14 +134,21 @@ def _key(path):
     return "".join(parts).lstrip(".") or "<top level>"
 
 
-_BOUNDS = {"exclusiveMinimum": "> {}", "minimum": "≥ {}", "exclusiveMaximum": "< {}",
-           "maximum": "≤ {}", "minItems": "at least {} items", "maxItems": "at most {} items"}
+_BOUNDS = {
+    "exclusiveMinimum": "> {}",
+    "minimum": "≥ {}",
+    "exclusiveMaximum": "< {}",
+    "maximum": "≤ {}",
+    "minItems": "at least {} items",
+    "maxItems": "at most {} items",
+}
 
 
 def _message(error):
     """A short statement of the rule a value breaks, e.g. "must be > 0, got 0"."""
     if error.validator in _BOUNDS:
-        return f"must be {_BOUNDS[error.validator].format(error.validator_value)}, got {error.instance!r}"
+        bound = _BOUNDS[error.validator].format(error.validator_value)
+        return f"must be {bound}, got {error.instance!r}"
     if error.validator == "type":
         return f"must be of type {error.validator_value}, got {error.instance!r}"
     if error.validator == "enum":
@@ -171,11 +179,16 @@ def validate(data, schema, sources=None):
     data = _with_defaults(data, schema)
     validator = jsonschema.Draft202012Validator(schema)
     errors = sorted(validator.iter_errors(data), key=lambda e: list(map(str, e.absolute_path)))
-    lines = [f"  `{_key(e.absolute_path)}` ({sources.describe(tuple(e.absolute_path))}): "
-             f"{_message(e)} (rule: {e.validator})" for e in errors]
+    lines = [
+        f"  `{_key(e.absolute_path)}` ({sources.describe(tuple(e.absolute_path))}): "
+        f"{_message(e)} (rule: {e.validator})"
+        for e in errors
+    ]
     if not errors:
-        lines = [f"  `{key}` ({sources.describe(tuple(key.split('.')))}): {message}"
-                 for key, message in _relations(data)]
+        lines = [
+            f"  `{key}` ({sources.describe(tuple(key.split('.')))}): {message}"
+            for key, message in _relations(data)
+        ]
     if lines:
         raise ConfigError("the configuration is invalid:\n" + "\n".join(lines))
     return data
@@ -186,11 +199,19 @@ def _relations(data):
     for section in ("dual_axis", "sweep"):
         part = data.get(section, {})
         if part and not part["d"] < part["h"] / 2**0.5:
-            yield f"{section}.d", (f"{part['d']} must be below h/√2 = {part['h'] / 2**0.5:.4g}, "
-                                   "or the springs have no room (rest length h/√2 − d ≤ 0)")
+            yield (
+                f"{section}.d",
+                (
+                    f"{part['d']} must be below h/√2 = {part['h'] / 2**0.5:.4g}, "
+                    "or the springs have no room (rest length h/√2 − d ≤ 0)"
+                ),
+            )
     sweep = data.get("sweep", {})
     if sweep and not sweep["scan_min"] < sweep["scan_max"]:
-        yield "sweep.scan_min", f"{sweep['scan_min']} must be below sweep.scan_max = {sweep['scan_max']}"
+        yield (
+            "sweep.scan_min",
+            f"{sweep['scan_min']} must be below sweep.scan_max = {sweep['scan_max']}",
+        )
 
 
 def load(path, schema):

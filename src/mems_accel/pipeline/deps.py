@@ -14,8 +14,9 @@ from pathlib import Path
 
 PACKAGE = "mems_accel"
 # An import line in a Snakefile or rule file, which are not Python that `ast` can read.
-_SMK_IMPORT = re.compile(r"^\s*(?:from\s+(mems_accel[\w.]*)\s+import\s+([\w, ]+)|import\s+(mems_accel[\w.]*))",
-                         re.M)
+_SMK_IMPORT = re.compile(
+    r"^\s*(?:from\s+(mems_accel[\w.]*)\s+import\s+([\w, ]+)|import\s+(mems_accel[\w.]*))", re.M
+)
 
 
 def module_file(src, name):
@@ -41,9 +42,14 @@ def _imported_names(tree):
 def _data_files(tree, path):
     """Files a module names beside itself with ``Path(__file__).with_name("...")``."""
     for node in ast.walk(tree):
-        if (isinstance(node, ast.Call) and isinstance(node.func, ast.Attribute)
-                and node.func.attr == "with_name" and node.args
-                and isinstance(node.args[0], ast.Constant) and isinstance(node.args[0].value, str)):
+        if (
+            isinstance(node, ast.Call)
+            and isinstance(node.func, ast.Attribute)
+            and node.func.attr == "with_name"
+            and node.args
+            and isinstance(node.args[0], ast.Constant)
+            and isinstance(node.args[0].value, str)
+        ):
             yield path.with_name(node.args[0].value)
 
 
@@ -101,8 +107,12 @@ def closure(files, src):
         text = f.read_text()
         if f.suffix == ".smk" or f.name == "Snakefile":
             names = {m[3] or m[1] for m in _SMK_IMPORT.finditer(text)}
-            names |= {f"{m[1]}.{n.strip()}" for m in _SMK_IMPORT.finditer(text) if m[1]
-                      for n in m[2].split(",")}
+            names |= {
+                f"{m[1]}.{n.strip()}"
+                for m in _SMK_IMPORT.finditer(text)
+                if m[1]
+                for n in m[2].split(",")
+            }
             todo |= _direct(src, names)
         else:
             todo |= _direct(src, set(_imported_names(ast.parse(text, filename=str(f)))))

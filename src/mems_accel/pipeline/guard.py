@@ -18,12 +18,41 @@ CM = 72 / 2.54  # PDF points per centimetre
 # The page of paper/template.typ: A4 with these margins (a test keeps the two in step).
 PAGE_MARGINS_CM = (2.2, 2.4)  # (x, y)
 TOLERANCE_PT = 1.0  # slack for glyph boxes that touch the margin
-GREEK = ("alpha", "beta", "gamma", "delta", "epsilon", "zeta", "theta", "iota", "kappa",
-         "lambda", "sigma", "upsilon", "omega", "varphi", "vartheta", "rho", "tau", "phi", "psi",
-         "chi", "Gamma", "Delta", "Theta", "Lambda", "Sigma", "Omega", "Phi", "Psi")
+GREEK = (
+    "alpha",
+    "beta",
+    "gamma",
+    "delta",
+    "epsilon",
+    "zeta",
+    "theta",
+    "iota",
+    "kappa",
+    "lambda",
+    "sigma",
+    "upsilon",
+    "omega",
+    "varphi",
+    "vartheta",
+    "rho",
+    "tau",
+    "phi",
+    "psi",
+    "chi",
+    "Gamma",
+    "Delta",
+    "Theta",
+    "Lambda",
+    "Sigma",
+    "Omega",
+    "Phi",
+    "Psi",
+)
 # File names and web addresses may contain anything below; they are removed before the checks.
-FILE_NAME = re.compile(r"(?:https?://|doi:)\S+|[\w.-]*(?:/[\w.-]+)*\.(?:py|png|gif|json|csv|md"
-                       r"|html|lock|yaml|pdf|bib|typ|css|tsv|ipynb|dot|rst)\b")
+FILE_NAME = re.compile(
+    r"(?:https?://|doi:)\S+|[\w.-]*(?:/[\w.-]+)*\.(?:py|png|gif|json|csv|md"
+    r"|html|lock|yaml|pdf|bib|typ|css|tsv|ipynb|dot|rst)\b"
+)
 TEXT_RULES = {
     "dollar sign": re.compile(r"\$"),
     "backslash command": re.compile(r"\\[A-Za-z]+"),
@@ -87,7 +116,7 @@ def text_findings(text, where):
         plain = FILE_NAME.sub(" ", line)
         for kind, rule in TEXT_RULES.items():
             for m in rule.finditer(plain):
-                found.append(Finding(where, kind, plain[max(0, m.start() - 30):m.end() + 30]))
+                found.append(Finding(where, kind, plain[max(0, m.start() - 30) : m.end() + 30]))
     return found
 
 
@@ -171,8 +200,12 @@ def outside_block(all_glyphs, sizes, margins_cm=PAGE_MARGINS_CM):
         # above their line, by design.
         slack = 0.5 * (g.y1 - g.y0) if g.char in OVERHANG | RISING else 0.0
         x0, y0, x1, y1 = g.core()
-        inside = (mx - slack <= x0 and x1 <= width - mx + slack and my - slack <= y0
-                  and y1 <= height - my + slack)
+        inside = (
+            mx - slack <= x0
+            and x1 <= width - mx + slack
+            and my - slack <= y0
+            and y1 <= height - my + slack
+        )
         folio = g.char.isdigit() and g.y1 < my  # the page number, set in the footer
         if not (inside or folio):
             line = page_text([h for h in all_glyphs if h.page == g.page and abs(h.y0 - g.y0) < 2])
@@ -193,8 +226,13 @@ def overprinted(all_glyphs, cell=12.0):
                     continue  # a comma kerned under a closing quote is how type is set
                 if j != i and _intersect(g.core(), all_glyphs[j].core()):
                     h = all_glyphs[j]
-                    found.append(Finding(f"PDF page {g.page}", "glyphs printed over each other",
-                                         f"{h.char} over {g.char} at ({g.x0:.0f}, {g.y0:.0f}) pt"))
+                    found.append(
+                        Finding(
+                            f"PDF page {g.page}",
+                            "glyphs printed over each other",
+                            f"{h.char} over {g.char} at ({g.x0:.0f}, {g.y0:.0f}) pt",
+                        )
+                    )
             grid.setdefault(key, []).append(i)
     return _unique(found)
 

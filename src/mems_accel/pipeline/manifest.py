@@ -7,9 +7,9 @@ notebook step writes (its outputs under ``figures/``, :func:`steps.figure_files`
 
 Command line::
 
-    python -m mems_accel.pipeline.manifest check [--against DIR]   # the files (of DIR) match? exit 1 if not
-    python -m mems_accel.pipeline.manifest accept [--from DIR]     # take new figures after review
-    python -m mems_accel.pipeline.manifest write                   # rewrite the manifest from the files
+    python -m mems_accel.pipeline.manifest check [--against DIR]  # do the files match? 1 if not
+    python -m mems_accel.pipeline.manifest accept [--from DIR]    # take new figures after review
+    python -m mems_accel.pipeline.manifest write                  # the manifest from the files
 
 ``check`` names every file that differs, is missing, or is in ``figures/`` without being in the
 manifest.  For a PNG that differs (for a GIF: its first differing frame) it writes, into
@@ -29,8 +29,8 @@ from dataclasses import dataclass
 from pathlib import Path
 
 from mems_accel.pipeline import paths
-from mems_accel.pipeline.steps import figure_files
 from mems_accel.pipeline.results import atomic_write
+from mems_accel.pipeline.steps import figure_files
 
 REPORT_PDF = paths.REPORT_PDF
 DIFFS = paths.RESULTS / "figure-diffs"
@@ -98,8 +98,12 @@ def project_copy(dest, source=None):
     job whose outputs exist, even if the intermediate results are gone).
     """
     source = _root() if source is None else Path(source)
-    listed = subprocess.run(["git", "ls-files", "-z", "--cached", "--others", "--exclude-standard"],
-                            cwd=source, capture_output=True, check=True).stdout.decode()
+    listed = subprocess.run(
+        ["git", "ls-files", "-z", "--cached", "--others", "--exclude-standard"],
+        cwd=source,
+        capture_output=True,
+        check=True,
+    ).stdout.decode()
     skip = outputs_to_rebuild()
     figures = paths.FIGURES.as_posix()
     dest = Path(dest)
@@ -146,16 +150,24 @@ def compare(root=None, manifest=None):
     root = _root() if root is None else Path(root)
     entries = read_manifest(manifest)
     expected = expected_files()
-    problems = [Problem("unlisted output", n, "the workflow writes it; the manifest lacks it")
-                for n in expected if n not in entries]
-    problems += [Problem("stale entry", n, "in the manifest, but no workflow output")
-                 for n in entries if n not in expected]
+    problems = [
+        Problem("unlisted output", n, "the workflow writes it; the manifest lacks it")
+        for n in expected
+        if n not in entries
+    ]
+    problems += [
+        Problem("stale entry", n, "in the manifest, but no workflow output")
+        for n in entries
+        if n not in expected
+    ]
     for name in sorted(entries):
         path = root / name
         if not path.is_file():
             problems.append(Problem("missing", name, f"not found in {root}"))
         elif (actual := digest(path)) != entries[name]:
-            problems.append(Problem("differs", name, f"sha256 {actual[:12]}…, manifest {entries[name][:12]}…"))
+            problems.append(
+                Problem("differs", name, f"sha256 {actual[:12]}…, manifest {entries[name][:12]}…")
+            )
     problems += [Problem("not in manifest", n) for n in _strays(root, {*entries, *expected})]
     return problems
 
@@ -165,8 +177,13 @@ def _reference(name, want, against):
     candidates = []
     if against is not None:
         candidates.append(lambda: (_root() / name).read_bytes())
-    candidates.append(lambda: subprocess.run(["git", "show", f"HEAD:{name}"], cwd=_root(),
-                                             capture_output=True, check=True).stdout)
+    candidates.append(
+        lambda: (
+            subprocess.run(
+                ["git", "show", f"HEAD:{name}"], cwd=_root(), capture_output=True, check=True
+            ).stdout
+        )
+    )
     for get in candidates:
         try:
             data = get()
@@ -186,12 +203,14 @@ def _pixel_stats(expected, actual):
     if a.shape != b.shape:
         return f"size {a.shape[1]}x{a.shape[0]} -> {b.shape[1]}x{b.shape[0]}"
     changed = np.any(a != b, axis=-1)
-    return (f"{changed.sum():,} of {changed.size:,} pixels changed ({changed.mean():.4%}), "
-            f"largest channel change {np.abs(a - b).max()}")
+    return (
+        f"{changed.sum():,} of {changed.size:,} pixels changed ({changed.mean():.4%}), "
+        f"largest channel change {np.abs(a - b).max()}"
+    )
 
 
 def _explain(problem, root, entries, diffs, against):
-    """Keep the regenerated file in `diffs`; for a PNG or GIF, write a visual diff, print the RMS."""
+    """Keep the regenerated file in `diffs`; for a PNG or GIF, write a visual diff and the RMS."""
     src = Path(root) / problem.name
     diffs.mkdir(parents=True, exist_ok=True)
     stem, suffix = Path(problem.name).stem, Path(problem.name).suffix
@@ -200,7 +219,9 @@ def _explain(problem, root, entries, diffs, against):
     lines = [f"  regenerated file kept at {kept}"]
     reference = _reference(problem.name, entries[problem.name], against)
     if reference is None:
-        lines.append("  the committed version (with the manifest's checksum) was not found: no diff")
+        lines.append(
+            "  the committed version (with the manifest's checksum) was not found: no diff"
+        )
         return lines
     expected = diffs / f"{stem}-expected{suffix}"
     expected.write_bytes(reference)
@@ -213,7 +234,9 @@ def _explain(problem, root, entries, diffs, against):
         lines.append(f"  frame {frames[0]} is the first that differs:")
         expected, kept = frames[1:]
     elif suffix.lower() != ".png":
-        lines.append(f"  size {len(reference)} -> {src.stat().st_size} bytes (no visual diff for {suffix})")
+        lines.append(
+            f"  size {len(reference)} -> {src.stat().st_size} bytes (no visual diff for {suffix})"
+        )
         return lines
     lines += _png_diff(expected, kept)
     return lines
@@ -258,13 +281,16 @@ def _png_diff(expected, kept):
 
 
 def check(against=None, diffs=DIFFS):
-    """Compare the files (of the tree `against`, else this project) with the manifest; 0 if equal."""
+    """Compare the files (of the tree `against`, else this one) with the manifest; 0 if equal."""
     root = Path(against) if against is not None else _root()
     try:
         problems = compare(root)
     except FileNotFoundError:
-        print(f"error: {paths.MANIFEST} does not exist; create it with "
-              "`python -m mems_accel.pipeline.manifest write`", file=sys.stderr)
+        print(
+            f"error: {paths.MANIFEST} does not exist; create it with "
+            "`python -m mems_accel.pipeline.manifest write`",
+            file=sys.stderr,
+        )
         return 1
     if not problems:
         print(f"{len(read_manifest())} files match {paths.MANIFEST} (in {root})")
@@ -277,8 +303,10 @@ def check(against=None, diffs=DIFFS):
         if problem.kind == "differs":
             print("\n".join(_explain(problem, root, entries, diffs, against)))
     source = f" --from {against}" if against is not None else ""
-    print(f"\n{len(problems)} problem(s) against {paths.MANIFEST}. If the changes are "
-          f"intended, review the diffs, then accept them with:\n  {ACCEPT}{source}")
+    print(
+        f"\n{len(problems)} problem(s) against {paths.MANIFEST}. If the changes are "
+        f"intended, review the diffs, then accept them with:\n  {ACCEPT}{source}"
+    )
     return 1
 
 
@@ -322,13 +350,27 @@ def accept(source=None):
 def main(argv=None):
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     sub = parser.add_subparsers(dest="command", required=True)
-    p_check = sub.add_parser("check", help="compare the files with the manifest; exit 1 on any difference")
-    p_check.add_argument("--against", metavar="DIR", help="a rebuilt copy of the project to check instead")
-    p_check.add_argument("--diffs", metavar="DIR", default=DIFFS,
-                         help=f"where to put diffs and regenerated files (default {DIFFS})")
-    p_accept = sub.add_parser("accept", help="take the regenerated figures and PDF and rewrite the manifest")
-    p_accept.add_argument("--from", dest="source", metavar="DIR",
-                          help="a rebuilt copy of the project (default: this working tree)")
+    p_check = sub.add_parser(
+        "check", help="compare the files with the manifest; exit 1 on any difference"
+    )
+    p_check.add_argument(
+        "--against", metavar="DIR", help="a rebuilt copy of the project to check instead"
+    )
+    p_check.add_argument(
+        "--diffs",
+        metavar="DIR",
+        default=DIFFS,
+        help=f"where to put diffs and regenerated files (default {DIFFS})",
+    )
+    p_accept = sub.add_parser(
+        "accept", help="take the regenerated figures and PDF and rewrite the manifest"
+    )
+    p_accept.add_argument(
+        "--from",
+        dest="source",
+        metavar="DIR",
+        help="a rebuilt copy of the project (default: this working tree)",
+    )
     sub.add_parser("write", help="rewrite the manifest from the files in place")
     args = parser.parse_args(argv)
     if args.command == "check":

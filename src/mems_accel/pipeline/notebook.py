@@ -43,25 +43,32 @@ def defaults(name, into_workflow=False):
     step = STEPS[name]
     cfg = config.load(root / paths.CONFIG, schema=config.load_schema(root / paths.SCHEMA))
     outputs_root = root if into_workflow else root / paths.SCRATCH
-    return (params_of(step, cfg), _absolute(inputs_of(step, cfg), root),
-            _absolute(step.output, outputs_root))
+    return (
+        params_of(step, cfg),
+        _absolute(inputs_of(step, cfg), root),
+        _absolute(step.output, outputs_root),
+    )
 
 
 def _absolute(files, root):
-    return {role: [str(root / p) for p in path] if isinstance(path, list) else str(root / path)
-            for role, path in files.items()}
+    return {
+        role: [str(root / p) for p in path] if isinstance(path, list) else str(root / path)
+        for role, path in files.items()
+    }
 
 
 def _injected_cell(params, inputs, outputs):
     import nbformat
 
-    source = "\n".join([
-        "# Parameters injected by the workflow.",
-        "workflow = True",
-        f"params = {params!r}",
-        f"inputs = {inputs!r}",
-        f"outputs = {outputs!r}",
-    ])
+    source = "\n".join(
+        [
+            "# Parameters injected by the workflow.",
+            "workflow = True",
+            f"params = {params!r}",
+            f"inputs = {inputs!r}",
+            f"outputs = {outputs!r}",
+        ]
+    )
     return nbformat.v4.new_code_cell(source, metadata={"tags": ["injected-parameters"]})
 
 
@@ -97,8 +104,10 @@ def _failure(source, nb):
             if out.get("output_type") == "error":
                 first = next((ln for ln in cell.source.splitlines() if ln.strip()), "")
                 line = next((i for i, ln in enumerate(lines, 1) if first and ln == first), "?")
-                return (f"{source}: code cell {number} (line {line}) raised "
-                        f"{out['ename']}: {out['evalue']}\n  the cell begins: {first}")
+                return (
+                    f"{source}: code cell {number} (line {line}) raised "
+                    f"{out['ename']}: {out['evalue']}\n  the cell begins: {first}"
+                )
     return f"{source}: execution failed"
 
 
@@ -131,7 +140,9 @@ def _run(source, km, params, inputs, outputs, timeout):
     _inject(nb, _injected_cell(params, inputs, outputs))
     nb.cells.insert(0, nbformat.v4.new_code_cell(_AUDIT_START))
     nb.cells.append(nbformat.v4.new_code_cell(_AUDIT_END))
-    client = NotebookClient(nb, km=km, timeout=timeout, resources={"metadata": {"path": os.getcwd()}})
+    client = NotebookClient(
+        nb, km=km, timeout=timeout, resources={"metadata": {"path": os.getcwd()}}
+    )
     try:
         client.execute()
     except CellExecutionError:
@@ -139,7 +150,9 @@ def _run(source, km, params, inputs, outputs, timeout):
         failed = paths.LOGS / "notebooks" / f"{Path(source).stem}.failed.ipynb"
         failed.parent.mkdir(parents=True, exist_ok=True)
         nbformat.write(nb, failed)
-        raise NotebookFailed(_failure(source, nb) + f"\n  executed notebook kept at {failed}") from None
+        raise NotebookFailed(
+            _failure(source, nb) + f"\n  executed notebook kept at {failed}"
+        ) from None
     opened = json.loads(nb.cells[-1].outputs[0]["text"])
     del nb.cells[0], nb.cells[-1]
     return nb, opened
@@ -148,9 +161,12 @@ def _run(source, km, params, inputs, outputs, timeout):
 def _check_inputs_read(source, inputs, opened):
     """Fail if the notebook never opened a file it declares as an input."""
     opened = set(opened)
-    unread = [f"{role}: {path}" for role, value in inputs.items()
-              for path in (value if isinstance(value, list) else [value])
-              if os.path.realpath(path) not in opened]
+    unread = [
+        f"{role}: {path}"
+        for role, value in inputs.items()
+        for path in (value if isinstance(value, list) else [value])
+        if os.path.realpath(path) not in opened
+    ]
     if unread:
         raise NotebookFailed(f"{source}: declared inputs never opened: " + "; ".join(unread))
 
@@ -170,8 +186,9 @@ def _write(nb, ipynb, html):
     nbformat.write(nb, tmp)
     os.replace(tmp, ipynb)  # a killed job leaves no half-written notebook
     with tempfile.TemporaryDirectory() as folder:
-        render_html(_markdown(nb, Path(folder)), html, css=CSS, title=Path(ipynb).stem,
-                    resource_dir=folder)
+        render_html(
+            _markdown(nb, Path(folder)), html, css=CSS, title=Path(ipynb).stem, resource_dir=folder
+        )
 
 
 def _markdown(nb, folder):
@@ -214,7 +231,9 @@ def main(argv=None):
     args = parser.parse_args(argv)
     spec = json.loads(args.spec)
     try:
-        execute(args.notebook, spec["params"], spec["inputs"], spec["outputs"], args.ipynb, args.html)
+        execute(
+            args.notebook, spec["params"], spec["inputs"], spec["outputs"], args.ipynb, args.html
+        )
     except NotebookFailed as err:
         print(f"error: {err}", file=sys.stderr)
         return 1

@@ -43,8 +43,10 @@ from mems_accel.pipeline.results import atomic_write, read_json
 from mems_accel.pipeline.steps import STEPS
 
 PLACEHOLDER = re.compile(r"\{\{(eq|num|ref|tab):([A-Za-z0-9_]+)\.([A-Za-z0-9_-]+)\}\}")
-FIGURE = re.compile(r"^!\[(?P<caption>.*)\]\((?P<path>[^)]+)\)"
-                    r"\{#(?P<id>fig-[A-Za-z0-9_-]+)(?P<attrs>[^}]*)\}\s*$")
+FIGURE = re.compile(
+    r"^!\[(?P<caption>.*)\]\((?P<path>[^)]+)\)"
+    r"\{#(?P<id>fig-[A-Za-z0-9_-]+)(?P<attrs>[^}]*)\}\s*$"
+)
 EQUATION_LINE = re.compile(r"^\{\{eq:([A-Za-z0-9_]+)\.([A-Za-z0-9_]+)\}\}\s*$")
 TABLE_CAPTION = re.compile(r"^: (?P<caption>.*?)\s*\{#(?P<id>tbl-[A-Za-z0-9_-]+)\}\s*$")
 HEADING = re.compile(r"^(?P<level>#{1,6})\s+(?P<text>.*?)\s*(?:\{(?P<attrs>[^}]*)\})?\s*$")
@@ -54,7 +56,9 @@ LEFTOVER = re.compile(r"\{\{[^}]*\}\}")
 # A word as subscript (max, opt, res, cm): set upright, as a label rather than a product.
 WORD_SUBSCRIPT = re.compile(r"_\{([A-Za-z]{3,}|cm|eq)\}")
 # A script, style sheet or image fetched from elsewhere: the HTML must work offline.
-REMOTE = re.compile(r"""<(?:script|link|img)[^>]+(?:src|href)=["']https?:[^"']*|!\[[^\]]*\]\(https?:[^)]*""")
+REMOTE = re.compile(
+    r"""<(?:script|link|img)[^>]+(?:src|href)=["']https?:[^"']*|!\[[^\]]*\]\(https?:[^)]*"""
+)
 REF_KINDS = {"fig": "fig", "tab": "tbl", "sec": "sec"}  # {{ref:KIND.ID}} -> anchor prefix
 
 
@@ -81,11 +85,15 @@ class Resolver:
         if path not in self._cache:
             self.allowed(path)
             if not path.exists():
-                raise ReportError(f"{path} does not exist (needed for {{{{{kind}:{notebook}.{key}}}}})")
+                raise ReportError(
+                    f"{path} does not exist (needed for {{{{{kind}:{notebook}.{key}}}}})"
+                )
             self._cache[path] = read_json(path)
         values = self._cache[path]
         if key not in values:
-            raise ReportError(f"{path} has no entry {key!r} (needed for {{{{{kind}:{notebook}.{key}}}}})")
+            raise ReportError(
+                f"{path} has no entry {key!r} (needed for {{{{{kind}:{notebook}.{key}}}}})"
+            )
         return values[key]
 
 
@@ -184,8 +192,12 @@ def resolve(text, target, resolver=None):
     resolver = resolver or Resolver()
     lines = text.splitlines()
     labels = _number_items(lines)
-    lines = [PLACEHOLDER.sub(lambda p: _inline(p, labels, resolver), line)
-             if not EQUATION_LINE.match(line) else line for line in lines]
+    lines = [
+        PLACEHOLDER.sub(lambda p: _inline(p, labels, resolver), line)
+        if not EQUATION_LINE.match(line)
+        else line
+        for line in lines
+    ]
     alt = alt_texts(lines)
     out = []
     for line in lines:
@@ -226,8 +238,10 @@ def _inline(p, labels, resolver):
         ident = f"{REF_KINDS[notebook]}-{key}" if notebook in REF_KINDS else f"{notebook}.{key}"
         if ident in labels:
             return labels[ident].link()
-        raise ReportError(f"{{{{ref:{notebook}.{key}}}}} names no equation, figure, table or "
-                          "section of the report")
+        raise ReportError(
+            f"{{{{ref:{notebook}.{key}}}}} names no equation, figure, table or "
+            "section of the report"
+        )
     if kind == "eq":
         return "$" + _latex(resolver.lookup("eq", notebook, key)) + "$"
     return str(resolver.lookup(kind, notebook, key))
@@ -237,8 +251,9 @@ def pandoc(args, text, cwd=None):
     """Run the pinned pandoc on `text`; any warning (e.g. unconvertible math) is an error."""
     import pypandoc
 
-    proc = subprocess.run([pypandoc.get_pandoc_path(), *args], input=text, capture_output=True,
-                          text=True, cwd=cwd)
+    proc = subprocess.run(
+        [pypandoc.get_pandoc_path(), *args], input=text, capture_output=True, text=True, cwd=cwd
+    )
     if proc.returncode != 0 or proc.stderr.strip():
         raise ReportError(f"pandoc {' '.join(args[:2])} failed or warned:\n{proc.stderr.strip()}")
     return proc.stdout
@@ -248,17 +263,30 @@ def _citeproc(bibliography):
     if bibliography is None:
         return []
     csl = Path(bibliography).with_suffix(".csl")
-    return ["--citeproc", f"--bibliography={Path(bibliography).resolve()}",
-            *([f"--csl={csl.resolve()}"] if csl.exists() else []),
-            "--metadata=link-citations:true"]
+    return [
+        "--citeproc",
+        f"--bibliography={Path(bibliography).resolve()}",
+        *([f"--csl={csl.resolve()}"] if csl.exists() else []),
+        "--metadata=link-citations:true",
+    ]
 
 
 def render_pdf(markdown, template, bibliography=None):
     """Markdown → Typst (pandoc) → PDF bytes (typst), with no system fonts and no date."""
     import typst
 
-    source = pandoc(["-f", "markdown", "-t", "typst", "--standalone", f"--template={template}",
-                     *_citeproc(bibliography)], markdown)
+    source = pandoc(
+        [
+            "-f",
+            "markdown",
+            "-t",
+            "typst",
+            "--standalone",
+            f"--template={template}",
+            *_citeproc(bibliography),
+        ],
+        markdown,
+    )
     with tempfile.TemporaryDirectory() as tmp:
         typ = Path(tmp) / "report.typ"
         typ.write_text(source)
@@ -271,8 +299,17 @@ REPORT_HTML = ("--number-sections", "--toc", "--toc-depth=2", "--metadata=toc-ti
 def html_page(markdown, css, options=(), resource_dir=None, where="the HTML"):
     """Markdown → one self-contained HTML page (text): MathML for math, images embedded,
     nothing fetched from the network; `options` are further pandoc options."""
-    args = ["-f", "markdown", "-t", "html5", "--standalone", "--mathml", "--embed-resources",
-            f"--css={Path(css).resolve()}", *options]
+    args = [
+        "-f",
+        "markdown",
+        "-t",
+        "html5",
+        "--standalone",
+        "--mathml",
+        "--embed-resources",
+        f"--css={Path(css).resolve()}",
+        *options,
+    ]
     _offline(markdown, where)  # before pandoc, which would try to fetch it
     page = pandoc(args, markdown, cwd=resource_dir)
     _offline(page, where)
@@ -290,8 +327,9 @@ def _offline(text, html):
         raise ReportError(f"{html} would load a resource from the network: {found[0]}")
 
 
-def build(source, pdf, html, template, css, results=None, captions=(), bibliography=None,
-          guarded=True):
+def build(
+    source, pdf, html, template, css, results=None, captions=(), bibliography=None, guarded=True
+):
     """Resolve `source` for both targets, check both renderings with the guard, then write
     `pdf`, `html` and the figure `captions`.
 
@@ -303,8 +341,9 @@ def build(source, pdf, html, template, css, results=None, captions=(), bibliogra
     declared = None if results is None else frozenset(Path(r).resolve() for r in results)
     resolver = Resolver(declared=declared)
     pdf_bytes = render_pdf(resolve(text, "typst", resolver), template, bibliography)
-    page = html_page(resolve(text, "html", resolver), css,
-                     (*REPORT_HTML, *_citeproc(bibliography)), where=html)
+    page = html_page(
+        resolve(text, "html", resolver), css, (*REPORT_HTML, *_citeproc(bibliography)), where=html
+    )
     try:
         guard.check(pdf=pdf_bytes, html=page)
     except guard.GuardError as err:
@@ -321,7 +360,9 @@ def write_captions(text, resolver, captions):
     found = {Path(m["path"]).stem: m["caption"] for m in map(FIGURE.match, text.splitlines()) if m}
     for path in map(Path, captions):
         caption = found.get(path.stem, "A figure of the workflow that the report does not show.")
-        caption = PLACEHOLDER.sub(lambda p: _inline(p, {}, resolver) if p[1] != "ref" else "", caption)
+        caption = PLACEHOLDER.sub(
+            lambda p: _inline(p, {}, resolver) if p[1] != "ref" else "", caption
+        )
         atomic_write(path, pandoc(["-f", "markdown", "-t", "rst"], caption))
 
 
@@ -335,12 +376,24 @@ def main(argv=None):
     parser.add_argument("--pdf", required=True)
     parser.add_argument("--html", required=True)
     parser.add_argument("--captions", nargs="*", default=[], help="figure captions to write (.rst)")
-    parser.add_argument("--draft", action="store_true",
-                        help="write the outputs despite the guard's findings (printed)")
+    parser.add_argument(
+        "--draft",
+        action="store_true",
+        help="write the outputs despite the guard's findings (printed)",
+    )
     args = parser.parse_args(argv)
     try:
-        build(args.source, args.pdf, args.html, args.template, args.css, args.results,
-              args.captions, args.bibliography, guarded=not args.draft)
+        build(
+            args.source,
+            args.pdf,
+            args.html,
+            args.template,
+            args.css,
+            args.results,
+            args.captions,
+            args.bibliography,
+            guarded=not args.draft,
+        )
     except ReportError as err:
         print(f"error: {err}", file=sys.stderr)
         return 1

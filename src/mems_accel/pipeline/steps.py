@@ -56,56 +56,127 @@ NUMERIC = RESULTS / _DA / "numeric.json"  # the generated dual-axis code
 STEPS = {
     step.name: step
     for step in [
-        Step(_SA, ("single_axis",),
-             output=_results(_SA, "equations.json", "numbers.json", "checks.json")),
-        Step("single_axis_sinusoidal", ("single_axis",),
-             output={**_results("single_axis_sinusoidal", "numbers.json", "errors.csv"),
-                     **_figures("phase_portraits_sinusoidal.png", "steady_state_amplitude.png")}),
-        Step("single_axis_polynomial", ("single_axis",),
-             output={**_results("single_axis_polynomial", "numbers.json", "equations.json",
-                                "tables.json"),
-                     **_figures("polynomial_forcing.png", "phase_portraits_polynomial.png",
-                                "polynomial_fidelity.png")}),
-        Step("linearity", ("single_axis", "linearity"),
-             output={**_results("linearity", "numbers.json", "equations.json", "tables.json",
-                                "comparison.csv"),
-                     **_figures("linearity_errors.png", "gamma_max_map.png")}),
-        Step(_DA, ("dual_axis",),
-             output=_results(_DA, "equations.json", "numbers.json", "numeric.json")),
-        Step("dual_axis_simulation", ("dual_axis",),
-             input={"numeric": NUMERIC},
-             output={**_results("dual_axis_simulation", "numbers.json", "runs.csv"),
-                     **_figures("dual_axis_stationary.png", "dual_axis_revolving.png",
-                                "dual_axis_revolving_spinning_slow.png",
-                                "dual_axis_revolving_spinning_fast.png", "dual_axis_damped.png")}),
-        Step("dual_axis_analysis", ("dual_axis",),
-             input={"numeric": NUMERIC},
-             output={**_results("dual_axis_analysis", "numbers.json"),
-                     **_figures("dual_axis_readout.png", "dual_axis_path_departure.png",
-                                "dual_axis_cross_axis.png")}),
-        Step("dual_axis_animation", ("dual_axis",),
-             input={"numeric": NUMERIC},
-             output={**_results("dual_axis_animation", "numbers.json"),
-                     **_figures("dual_axis_snapshot.png", "dual_axis_animation.gif")}),
-        Step("frequency_response", ("frequency_response",),
-             output={**_results("frequency_response", "numbers.json", "equations.json",
-                                "tables.json"),
-                     **_figures("bode.png", "settling_time.png")}),
-        Step("realistic", ("realistic",),
-             output={**_results("realistic", "numbers.json", "tables.json"),
-                     **_figures("realistic_linear_range.png")}),
+        Step(
+            _SA,
+            ("single_axis",),
+            output=_results(_SA, "equations.json", "numbers.json", "checks.json"),
+        ),
+        Step(
+            "single_axis_sinusoidal",
+            ("single_axis",),
+            output={
+                **_results("single_axis_sinusoidal", "numbers.json", "errors.csv"),
+                **_figures("phase_portraits_sinusoidal.png", "steady_state_amplitude.png"),
+            },
+        ),
+        Step(
+            "single_axis_polynomial",
+            ("single_axis",),
+            output={
+                **_results(
+                    "single_axis_polynomial", "numbers.json", "equations.json", "tables.json"
+                ),
+                **_figures(
+                    "polynomial_forcing.png",
+                    "phase_portraits_polynomial.png",
+                    "polynomial_fidelity.png",
+                ),
+            },
+        ),
+        Step(
+            "linearity",
+            ("single_axis", "linearity"),
+            output={
+                **_results(
+                    "linearity", "numbers.json", "equations.json", "tables.json", "comparison.csv"
+                ),
+                **_figures("linearity_errors.png", "gamma_max_map.png"),
+            },
+        ),
+        Step(
+            _DA,
+            ("dual_axis",),
+            output=_results(_DA, "equations.json", "numbers.json", "numeric.json"),
+        ),
+        Step(
+            "dual_axis_simulation",
+            ("dual_axis",),
+            input={"numeric": NUMERIC},
+            output={
+                **_results("dual_axis_simulation", "numbers.json", "runs.csv"),
+                **_figures(
+                    "dual_axis_stationary.png",
+                    "dual_axis_revolving.png",
+                    "dual_axis_revolving_spinning_slow.png",
+                    "dual_axis_revolving_spinning_fast.png",
+                    "dual_axis_damped.png",
+                ),
+            },
+        ),
+        Step(
+            "dual_axis_analysis",
+            ("dual_axis",),
+            input={"numeric": NUMERIC},
+            output={
+                **_results("dual_axis_analysis", "numbers.json"),
+                **_figures(
+                    "dual_axis_readout.png",
+                    "dual_axis_path_departure.png",
+                    "dual_axis_cross_axis.png",
+                ),
+            },
+        ),
+        Step(
+            "dual_axis_animation",
+            ("dual_axis",),
+            input={"numeric": NUMERIC},
+            output={
+                **_results("dual_axis_animation", "numbers.json"),
+                **_figures("dual_axis_snapshot.png", "dual_axis_animation.gif"),
+            },
+        ),
+        Step(
+            "frequency_response",
+            ("frequency_response",),
+            output={
+                **_results("frequency_response", "numbers.json", "equations.json", "tables.json"),
+                **_figures("bode.png", "settling_time.png"),
+            },
+        ),
+        Step(
+            "realistic",
+            ("realistic",),
+            output={
+                **_results("realistic", "numbers.json", "tables.json"),
+                **_figures("realistic_linear_range.png"),
+            },
+        ),
         # The errata compute their own checks: they read the tolerances and no other step's files.
-        Step("errata", ("linearity",),
-             output=_results("errata", "tables.json", "numbers.json", "errata.json")),
-        Step("workflow_graph", (),
-             input={"rulegraph": RESULTS / "workflow" / "rulegraph.dot"},
-             output=_figures("workflow_graph.png")),
-        Step("sweep", ("sweep",),
-             input={POINTS: RESULTS / "sweep" / "points"},
-             output={**_results("sweep", "numbers.json", "tables.json"),
-                     **_figures("dual_axis_gamma_max.png")}),
-        Step("schematics", ("dual_axis",),
-             output=_figures("single_axis_schematic.png", "dual_axis_schematic.png")),
+        Step(
+            "errata",
+            ("linearity",),
+            output=_results("errata", "tables.json", "numbers.json", "errata.json"),
+        ),
+        Step(
+            "workflow_graph",
+            (),
+            input={"rulegraph": RESULTS / "workflow" / "rulegraph.dot"},
+            output=_figures("workflow_graph.png"),
+        ),
+        Step(
+            "sweep",
+            ("sweep",),
+            input={POINTS: RESULTS / "sweep" / "points"},
+            output={
+                **_results("sweep", "numbers.json", "tables.json"),
+                **_figures("dual_axis_gamma_max.png"),
+            },
+        ),
+        Step(
+            "schematics",
+            ("dual_axis",),
+            output=_figures("single_axis_schematic.png", "dual_axis_schematic.png"),
+        ),
     ]
 }
 

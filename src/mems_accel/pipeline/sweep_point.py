@@ -25,13 +25,19 @@ def main(argv=None):
     parser.add_argument("--out", required=True, help="where to write the point's result")
     args = parser.parse_args(argv)
     codegen.load_dual_axis(args.numeric, required=True)
-    print(f"sweep point k={args.k:g} N/m, c={args.c:g} N s/m, F={args.F:g} m ...",
-          file=sys.stderr, flush=True)
+    print(
+        f"sweep point k={args.k:g} N/m, c={args.c:g} N s/m, F={args.F:g} m ...",
+        file=sys.stderr,
+        flush=True,
+    )
     result = sweep.run_point(args.k, args.c, args.F, json.loads(args.spec))
     write_json(args.out, result)
     state = "physical" if result["physical"] else "model broken down"
-    print(f"  gamma_max = {result['gamma_max_dual']} rad/s ({state}) after "
-          f"{len(result['solves'])} solves", file=sys.stderr)
+    print(
+        f"  gamma_max = {result['gamma_max_dual']} rad/s ({state}) after "
+        f"{len(result['solves'])} solves",
+        file=sys.stderr,
+    )
     return 0
 
 

@@ -18,6 +18,7 @@ NO_BREAK = {" ": "\u00a0", "/": "/\u2060"}  # keeps a unit on one line (no-break
 
 def significant(digits=3):
     """A formatter: `digits` significant figures, trailing zeros kept (0.500, 12.0, 1250)."""
+
     def fmt(x):
         if x is None or not math.isfinite(x):
             return NO_VALUE
@@ -28,22 +29,27 @@ def significant(digits=3):
             return f"${sci(x, digits)}$"
         places = digits - 1 - exponent
         return f"{round(x, places):.{max(places, 0)}f}"
+
     return fmt
 
 
 def decimals(places):
     """A formatter: a fixed number of decimal places (for quantities of one scale)."""
+
     def fmt(x):
         return NO_VALUE if x is None or not math.isfinite(x) else f"{x:.{places}f}"
+
     return fmt
 
 
 def percent(digits=2, signed=True):
     """A formatter: a fraction as a percentage with `digits` decimals, e.g. +1.25."""
+
     def fmt(x):
         if x is None or not math.isfinite(x):
             return NO_VALUE
         return f"{100 * x:{'+' if signed else ''}.{digits}f}".replace("-", "−")
+
     return fmt
 
 
@@ -87,8 +93,10 @@ def markdown_table(columns, rows):
     str
         The table in pandoc's pipe-table Markdown; its caption line is written in the report.
     """
-    lines = ["| " + " | ".join(c.head() for c in columns) + " |",
-             "|" + "|".join(c.rule() for c in columns) + "|"]
+    lines = [
+        "| " + " | ".join(c.head() for c in columns) + " |",
+        "|" + "|".join(c.rule() for c in columns) + "|",
+    ]
     for row in rows:
         if len(row) != len(columns):
             raise ValueError(f"`rows`: a row has {len(row)} values for {len(columns)} columns")
