@@ -20,6 +20,9 @@
 #set table.cell(breakable: false)
 #show table.cell: set par(justify: false)
 #show table.cell: set text(hyphenate: true)
+// The errata and remarks hold sentences in five columns: a smaller size keeps words whole.
+#show <tbl-errata>: set text(size: 9pt)
+#show <tbl-remarks>: set text(size: 9pt)
 
 // The title is never hyphenated: a word split across its lines reads badly.
 #align(center)[

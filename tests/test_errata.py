@@ -158,10 +158,13 @@ def test_markdown_cells(raw, cell):
 
 def test_single_axis_misprints():
     assert cs.kinetic_energy()["passed"] and cs.lagrangian()["passed"]
-    assert cs.kinetic_energy()["gap"] == r"\frac{\dot{f}^{2} m}{2}"
+    # The dropped term is ½mḟ², printed as a physicist writes it, with the ½ in front.
+    assert cs.kinetic_energy()["gap"] == r"½ m \dot{f}^{2}"
+    assert cs.lagrangian()["L"] == (r"½ m \left(\dot{f} + \dot{q}_{1}\right)^{2}"
+                                    r" - ½ k q_{1}^{2}")
     # eq. (25) as printed: the operator multiplies it by ω₀² − λ² (worked by hand).
     r = cs.underdamped_solution()
-    assert r["passed"] and r["factor"] == r"- \lambda^{2} + \omega_{0}^{2}"
+    assert r["passed"] and r["factor"] == r"\omega_{0}^{2} - \lambda^{2}"
     assert cs.phase_range()["passed"]
 
 
@@ -213,7 +216,7 @@ def test_linearity_claims():
     for f in (cl.absolute_value, cl.series_order, cl.tolerance_letter, cl.recovery,
               cl.low_frequency):
         assert f()["passed"], f.__name__
-    assert cl.tolerance_letter()["rest"] == "- E + N"
+    assert cl.tolerance_letter()["rest"] == "N - E"
 
 
 def test_upper_bound_counts_distinct_cases():
@@ -266,7 +269,7 @@ def test_natural_frequencies_by_hand():
 
 def test_dual_axis_damping_and_turning():
     r = cd.damping_rate()
-    assert r["C"] == "2 c" and r["decay"] == r"\frac{c}{m}"
+    assert r["C"] == "2 c" and r["decay"] == "c/m"
     assert cd.turning_packaging()["passed"]
     # A check that can fail: a packaging turned about a point off its centre would stretch
     # the springs; here, moving the mass off-centre by q₁ stretches them at once.

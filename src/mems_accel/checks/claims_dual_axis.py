@@ -12,6 +12,9 @@ import math
 import numpy as np
 import sympy as sm
 
+# The printer only: each printed form is proved equal to the value computed here.
+from mems_accel.derivation.printing import add, checked, inline, mul, over, sq
+
 m, h, d, c, k = sm.symbols("m h d c k", positive=True)
 theta, t = sm.symbols("theta t", real=True)
 Q = sm.symbols("q_1:4", real=True)  # q₁, q₂ [m], q₃ [rad]
@@ -62,7 +65,8 @@ def square_inertia(half_diagonal):
 def inertia():
     """Source eq. (20) has (m/3)d³; the integral over the square gives m d²/3, as in eq. (12)."""
     I = square_inertia(d)
-    return {"I": sm.latex(I), "passed": bool(sm.simplify(I - m * d**2 / 3) == 0)}
+    return {"I": checked(over(mul(m, sq(d)), 3), I, inline),
+            "passed": bool(sm.simplify(I - m * d**2 / 3) == 0)}
 
 
 def square_dropped(k_value=10):
@@ -82,7 +86,7 @@ def dissipation_of_lengths():
     zero = all(sm.diff(c * lj**2 / 2, qd) == 0 for lj in ells for qd in QD)
     ell = sm.Function("ell")(t)
     rate = sm.diff(c * ell.diff(t) ** 2 / 2, ell.diff(t))
-    return {"force": sm.latex(rate.subs(ell.diff(t), sm.Symbol(r"\dot{\ell}_j"))),
+    return {"force": inline(mul(c, sm.Symbol(r"\dot{\ell}_j"))),
             "passed": bool(zero and rate == c * ell.diff(t))}
 
 
@@ -90,7 +94,7 @@ def rotation_energy():
     """Source eqs. (13)–(14): (θ̇ + q̇₃)² − (q̇₃² + 2θ̇q̇₃) = θ̇², which no q̇ enters."""
     th_dot = sm.Symbol(r"\dot{\theta}")
     gap = sm.expand((th_dot + QD[2]) ** 2 - (QD[2] ** 2 + 2 * th_dot * QD[2]))
-    return {"full": sm.latex((th_dot + QD[2]) ** 2), "gap": sm.latex(gap),
+    return {"full": inline(sq(add(th_dot, QD[2]))), "gap": inline(gap),
             "passed": bool(gap == th_dot**2)}
 
 
@@ -133,7 +137,7 @@ def half_diagonal():
     alpha, _ = source_vertices()
     radii = all(sm.simplify(a.dot(a)) == d**2 for a in alpha)
     wrong = square_inertia(d / 2)
-    return {"I_diagonal": sm.latex(wrong),
+    return {"I_diagonal": checked(over(mul(m, sq(d)), 12), wrong, inline),
             "passed": bool(radii and sm.simplify(wrong - m * d**2 / 12) == 0)}
 
 
@@ -154,7 +158,8 @@ def theta_precedence():
     """Source §2.3.1: t/2π read left to right is πt/2; the intended rate is t/(2π)."""
     left_to_right = sm.parse_expr("t/2*pi", local_dict={"t": t})
     intended = t / (2 * sm.pi)
-    return {"literal": sm.latex(left_to_right), "intended": sm.latex(intended),
+    return {"literal": checked(over(mul(sm.pi, t), 2), left_to_right, inline),
+            "intended": inline(intended),
             "period": f"{4 * math.pi ** 2:.1f}",
             "passed": bool(sm.simplify(left_to_right - intended) != 0)}
 
@@ -162,7 +167,7 @@ def theta_precedence():
 def angular_velocity():
     """After source eq. (9): Ω_z = d(q₃ + θ)/dt is a rate of turning, constant for θ = t/(2π)."""
     omega_z = sm.diff(t / (2 * sm.pi), t)
-    return {"omega_z": sm.latex(omega_z), "passed": bool(not omega_z.has(t))}
+    return {"omega_z": inline(omega_z), "passed": bool(not omega_z.has(t))}
 
 
 def damping_rate():
@@ -172,7 +177,7 @@ def damping_rate():
     C = _hessian(F.subs(c, 1), QD, SOURCE_DEVICE)  # per unit c
     # m q̈ + C q̇ + K q = 0 decays at C/(2m) per translation: with C = 2c, at c/m.
     per_c = sm.nsimplify(C[0, 0])
-    return {"C": sm.latex(per_c * c), "decay": sm.latex(per_c / 2 * c / m),
+    return {"C": inline(per_c * c), "decay": inline(per_c / 2 * c / m),
             "passed": bool(np.allclose(C, np.diag([2.0, 2.0, 0.0]), atol=1e-12))}
 
 

@@ -10,6 +10,9 @@ Each returns formatted values for the erratum's sentences and ``passed``.
 import numpy as np
 import sympy as sm
 
+# The printer only: each printed form is proved equal to the value computed here.
+from mems_accel.derivation.printing import add, checked, equal, inline, mul, neg, over, sq
+
 omega0, lam, gamma, E, N = sm.symbols("omega_0 lambda gamma E N", positive=True)
 
 
@@ -63,7 +66,7 @@ def percentage(zeta=0.0, gamma_over_omega0=1 / np.sqrt(21)):
 def absolute_value():
     """Source eq. (43): without |·|, r − 1 − E → −1 − E < 0 admits every large γ."""
     lim = sm.limit(_ratio(), gamma, sm.oo)
-    return {"lim_r": sm.latex(lim), "passed": bool(lim == 0)}
+    return {"lim_r": inline(lim), "passed": bool(lim == 0)}
 
 
 def series_order():
@@ -71,7 +74,8 @@ def series_order():
     series = sm.series(_ratio() - 1, gamma, 0, 6).removeO()
     cut = sm.expand(series).coeff(gamma, 2) * gamma**2
     printed = gamma**2 * (omega0**2 - 2 * lam**2) / omega0**4
-    return {"lhs": sm.latex(sm.factor(cut)), "passed": bool(sm.simplify(cut - printed) == 0)}
+    form = over(mul(sq(gamma), add(sq(omega0), neg(mul(2, sq(lam))))), sq(omega0) ** 2)
+    return {"lhs": checked(form, cut, inline), "passed": bool(sm.simplify(cut - printed) == 0)}
 
 
 def tolerance_letter():
@@ -81,7 +85,10 @@ def tolerance_letter():
     rest = sm.simplify(lhs.subs(gamma, printed))
     corrected = omega0**2 * sm.sqrt(E / (omega0**2 - 2 * lam**2))
     small = sm.limit(corrected, lam, 0)
-    return {"rest": sm.latex(rest), "gamma_max": sm.latex(corrected), "small": sm.latex(small),
+    root = mul(sq(omega0), sm.sqrt(over(E, add(sq(omega0), neg(mul(2, sq(lam))))), evaluate=False))
+    return {"rest": checked(add(N, neg(E)), rest, inline),
+            "gamma_max": checked(root, corrected, inline),
+            "small": checked(mul(omega0, sm.sqrt(E)), small, inline),
             "passed": bool(sm.simplify(rest - (N - E)) == 0 and small == omega0 * sm.sqrt(E))}
 
 
@@ -109,9 +116,13 @@ def inverse_lambda(tol, zeta_large=1e3):
     h = 1e-4  # step in ln ζ
     log_slope = (np.log(gamma_max_exact(zeta_large * np.exp(h), tol))
                  - np.log(gamma_max_exact(zeta_large * np.exp(-h), tol))) / (2 * h)
-    return {"slope": sm.latex(sm.simplify(series.diff(lam))), "zeta": f"{zeta_large:g}",
+    form = over(mul(2, sm.sqrt(E), lam, sq(omega0)),
+                sm.Pow(add(sq(omega0), neg(mul(2, sq(lam)))), sm.Rational(3, 2), evaluate=False))
+    real = {omega0: sm.sqrt(2 * lam**2 + s)}  # where the series value is real
+    same = equal(form.subs(real), series.diff(lam).subs(real))
+    return {"slope": inline(form), "zeta": f"{zeta_large:g}",
             "log_slope": f"{log_slope:.4f}", "E": f"{tol:g}",
-            "passed": bool(slope.is_positive and abs(log_slope + 1) < 1e-3)}
+            "passed": bool(same and slope.is_positive and abs(log_slope + 1) < 1e-3)}
 
 
 def damping_range(tol):
@@ -134,7 +145,7 @@ def recovery():
     # σ = ω₀²/(λ + √(λ² − ω₀²)): a fixed numerator over a denominator that grows with λ.
     falls = sm.simplify(sigma * (lam + sm.sqrt(lam**2 - omega0**2)) - omega0**2) == 0
     taus = [1 / float(sigma.subs({omega0: 1, lam: z})) for z in (1, 2, 5, 10)]
-    return {"sigma": sm.latex(sigma), "taus": ", ".join(f"{x:.3g}" for x in taus),
+    return {"sigma": inline(sigma), "taus": ", ".join(f"{x:.3g}" for x in taus),
             "passed": bool(tail == 1 and falls)}
 
 
@@ -143,6 +154,6 @@ def low_frequency(zeta=0.7, ratios=(0.01, 0.1)):
     H = 1 / (omega0**2 - gamma**2 + 2 * sm.I * lam * gamma)
     lim = sm.limit(omega0**2 * sm.Abs(H), gamma, 0)
     flat = [1 / abs(1 - x**2 + 2j * zeta * x) for x in ratios]
-    return {"lim": sm.latex(lim), "zeta": f"{zeta:g}",
+    return {"lim": inline(lim), "zeta": f"{zeta:g}",
             "flat": ", ".join(f"{v:.4f}" for v in flat),
             "passed": bool(lim == 1 and all(abs(v - 1) < 0.01 for v in flat))}

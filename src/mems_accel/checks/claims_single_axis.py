@@ -3,12 +3,17 @@
 Each function re-derives, with its own few lines of SymPy or NumPy, what one erratum needs:
 it does not call the derivation or the numerical model that the report uses, so that an
 error there cannot hide an error in the source report.  Each returns a dict of already
-formatted values (LaTeX without dollars, or numbers as text) for the erratum's sentences,
+formatted values (LaTeX without dollars, inline forms with fractions on the line, or numbers
+as text) for the erratum's sentences,
 and ``passed``: True when the computation confirms the correction.
 """
 
 import numpy as np
 import sympy as sm
+
+# The printer only: the forms below are written in the order a physicist writes them and
+# proved equal to what each function computes before they are printed.
+from mems_accel.derivation.printing import HALF, add, checked, inline, mul, neg, over, sq
 
 t = sm.Symbol("t", positive=True)  # time [s]
 m, k, A, F = sm.symbols("m k A F", positive=True)
@@ -36,7 +41,8 @@ def kinetic_energy():
     printed = m * (2 * f_dot * q_dot + q_dot**2) / 2
     gap = sm.expand(full - printed)
     free = all(gap.diff(s) == 0 for s in (q_dot, q1))
-    return {"T": sm.latex(full), "gap": sm.latex(gap),
+    return {"T": checked(mul(HALF, m, sq(add(f_dot, q_dot))), full, inline),
+            "gap": checked(mul(HALF, m, sq(f_dot)), gap, inline),
             "passed": bool(free and sm.simplify(gap - m * f_dot**2 / 2) == 0)}
 
 
@@ -46,7 +52,9 @@ def lagrangian():
     U = k * q1**2 / 2
     middle = m * (2 * f_dot * q_dot + q_dot**2) / 2
     missing = sm.expand((T - U) - middle - m * f_dot**2 / 2)
-    return {"L": sm.latex(T - U), "missing": sm.latex(missing),
+    L = add(mul(HALF, m, sq(add(f_dot, q_dot))), neg(mul(HALF, k, sq(q1))))
+    return {"L": checked(L, T - U, inline), "missing": checked(neg(mul(HALF, k, sq(q1))),
+                                                               missing, inline),
             "passed": bool(missing != 0 and sm.simplify(missing + U) == 0)}
 
 
@@ -56,7 +64,10 @@ def underdamped_solution():
     printed = sm.exp(-lam * t) * (C_A * sm.sin(w) + C_B * sm.cos(w))
     right = sm.exp(-lam * t) * (C_A * sm.sin(w * t) + C_B * sm.cos(w * t))
     factor = sm.simplify(_operator(printed) / printed)
-    return {"q_h": sm.latex(right), "factor": sm.latex(factor),
+    w_t = mul(t, sm.sqrt(add(sq(omega0), neg(sq(lam)))))
+    form = mul(sm.exp(-lam * t), add(mul(C_A, sm.sin(w_t)), mul(C_B, sm.cos(w_t))))
+    return {"q_h": checked(form, right, inline),
+            "factor": checked(add(sq(omega0), neg(sq(lam))), factor, inline),
             "passed": bool(sm.simplify(_operator(right)) == 0
                            and sm.simplify(factor - (omega0**2 - lam**2)) == 0)}
 
@@ -65,7 +76,8 @@ def phase_range():
     """Source eq. (28): Im((ω₀² − γ²) + 2iλγ) = 2λγ > 0, and nothing in it depends on t."""
     z = omega0**2 - gamma**2 + 2 * sm.I * lam * gamma
     im = sm.im(z)
-    return {"im": sm.latex(im), "passed": bool(im.is_positive and not z.has(t))}
+    return {"im": checked(mul(2, lam, gamma), im, inline),
+            "passed": bool(im.is_positive and not z.has(t))}
 
 
 def stationary_points(pair=(1.0, 2.5)):
@@ -84,7 +96,9 @@ def stationary_points(pair=(1.0, 2.5)):
     roots = np.roots([float(a) for a in poly.all_coeffs()])
     n_real = int(np.sum(np.abs(roots.imag) < 1e-12 * max(1.0, np.max(np.abs(roots)))))
     imag = float(np.max(np.abs(roots.imag)))
-    return {"gamma_sq": sm.latex(x_root), "omega0": f"{pair[0]:g}", "lam": f"{pair[1]:g}",
+    form = over(sq(omega0) ** 2, add(sq(omega0), neg(mul(2, sq(lam)))))
+    return {"gamma_sq": checked(form, x_root, inline), "omega0": f"{pair[0]:g}",
+            "lam": f"{pair[1]:g}",
             "imag": f"{imag:.3f}", "n_real": str(n_real),
             "passed": bool(pair[0] ** 2 < 2 * pair[1] ** 2 and n_real == 1
                            and sm.simplify(x_root - omega0**4 / (omega0**2 - 2 * lam**2)) == 0)}
@@ -95,7 +109,7 @@ def stiff_limit():
     a = amplitude()
     lim_a = sm.limit(a, omega0, sm.oo)
     lim_scaled = sm.limit(a * omega0**2 / gamma**2, omega0, sm.oo)
-    return {"lim_A": sm.latex(lim_a), "lim_scaled": sm.latex(lim_scaled),
+    return {"lim_A": inline(lim_a), "lim_scaled": inline(lim_scaled),
             "passed": bool(lim_a == 0 and lim_scaled == F)}
 
 
@@ -121,7 +135,7 @@ def polynomial_stop():
     f2 = A * t**4 / (t**4 + 1)
     reaches = sm.solve(sm.Eq(f2, A), t)
     stops = sm.solve(sm.Eq(f2.diff(t), 0), t)  # t > 0 by the symbol's assumption
-    return {"limit": sm.latex(sm.limit(f2, t, sm.oo)),
+    return {"limit": inline(sm.limit(f2, t, sm.oo)),
             "passed": bool(reaches == [] and stops == [] and sm.limit(f2, t, sm.oo) == A)}
 
 
@@ -129,7 +143,8 @@ def polynomial_split():
     """Source §3.1.2: the drive −f̈₂ is rational in t and dies out as t⁻⁶, no sinusoid."""
     f2_dd = (A * t**4 / (t**4 + 1)).diff(t, 2)
     tail = sm.limit(f2_dd * t**6, t, sm.oo)
-    return {"f2_dd": sm.latex(sm.factor(f2_dd)), "tail": sm.latex(tail),
+    form = over(mul(-4, A, sq(t), add(mul(5, t**4), -3)), sm.Pow(add(t**4, 1), 3, evaluate=False))
+    return {"f2_dd": checked(form, f2_dd, inline), "tail": inline(tail),
             "passed": bool(f2_dd.is_rational_function(t) and tail == -20 * A)}
 
 
@@ -137,4 +152,4 @@ def h_cancels():
     """Remark on source §2.2.1: h cancels from U = ½k(ℓ − ℓ₀)² with ℓ = q₁ + h/2, ℓ₀ = h/2."""
     h = sm.Symbol("h", positive=True)
     U = k * ((q1 + h / 2) - h / 2) ** 2 / 2
-    return {"U": sm.latex(sm.expand(U)), "passed": bool(not sm.expand(U).has(h))}
+    return {"U": checked(mul(HALF, k, sq(q1)), U, inline), "passed": bool(not sm.expand(U).has(h))}

@@ -126,10 +126,30 @@ def counts(errata):
 # --- Markdown for the report -----------------------------------------------------------------
 
 
+_OPEN, _CLOSE = "{([", "})]"
+_SHORT = 40  # characters of LaTeX that fit a column on one line, roughly: never cut
+
+
+def _relations(latex):
+    """`latex` cut before each "=" outside every bracket: a chain of equalities, one piece each."""
+    pieces, depth, start = [], 0, 0
+    for i, ch in enumerate(latex):
+        depth += (ch in _OPEN) - (ch in _CLOSE)
+        if ch == "=" and depth == 0 and i > start:
+            pieces.append(latex[start:i].strip())
+            start = i
+    return [*pieces, latex[start:].strip()]
+
+
 def _math(latex):
-    """Inline math for a pipe-table cell: a bare "|" would end the cell, so it becomes \\vert."""
-    latex = latex.replace(r"\|", r"\Vert ").replace("|", r"\vert ")
-    return f"${latex.strip()}$"
+    """Inline math for a pipe-table cell, one span per member of a chain of equalities.
+
+    Separate spans let a narrow column break a long chain between its members (MathML in a
+    browser never breaks inside one), and a bare "|" would end the cell, so it becomes \\vert.
+    """
+    latex = latex.replace(r"\|", r"\Vert ").replace("|", r"\vert ").strip()
+    pieces = _relations(latex) if len(latex) > _SHORT else [latex]
+    return " ".join(f"${piece}$" for piece in pieces)
 
 
 def markdown(text):
@@ -152,18 +172,19 @@ def _prints(e):
 
 
 def table(errata):
-    """The errata as a Markdown pipe table (the dashes set the relative column widths)."""
-    head = ("| where (source) | the source prints | correction | class | check |\n"
-            "|--------|--------------|--------------|-----|----------------|")
+    """The errata as a Markdown pipe table: prose columns left-aligned (the colons), relative
+    widths set by the dashes (a narrow class column, the widest for the check)."""
+    head = ("| where | the source prints | correction | class | check |\n"
+            f"|{'-' * 12}|{'-' * 22}|{'-' * 22}|{'-' * 10}|{'-' * 30}|").replace("|-", "|:-")
     rows = [f"| {markdown(e.where)} | {_prints(e)} | {markdown(e.correction)} | {e.category} "
             f"| {markdown(e.check)} |" for e in errata]
     return "\n".join([head, *rows])
 
 
 def remarks_table(remarks):
-    """The remarks (not errors) as a Markdown pipe table."""
-    head = ("| where (source) | the source prints | remark | check |\n"
-            "|--------|------------|----------------|--------------|")
+    """The remarks (not errors) as a Markdown pipe table, aligned and sized as :func:`table`."""
+    head = ("| where | the source prints | remark | check |\n"
+            f"|{'-' * 14}|{'-' * 24}|{'-' * 32}|{'-' * 28}|").replace("|-", "|:-")
     rows = [f"| {markdown(e.where)} | {_prints(e)} | {markdown(e.correction)} "
             f"| {markdown(e.check)} |" for e in remarks]
     return "\n".join([head, *rows])

@@ -26,6 +26,7 @@ errata:
   where: source eq. (3)
   class: error
   quote: 'T = \frac{1}{2}m\left(\frac{d}{dt}(f(t) + q_1)\right)^2 = \frac{1}{2}m\left(2\dot{f}\dot{q}_1 + \dot{q}_1^2\right)'
+  prints: 'T = ½m\left(d(f(t) + q_1)/dt\right)^2 = ½m\left(2\dot{f}\dot{q}_1 + \dot{q}_1^2\right)'
   math: true
   correction: '$T = [[T]]$; the printed right-hand side is $T - [[gap]]$.'
   check: >-
@@ -37,6 +38,7 @@ errata:
   where: source eq. (4)
   class: typo
   quote: '\mathcal{L} = T - U = \frac{1}{2}m\left(2\dot{f}\dot{q}_1 + \dot{q}_1^2\right) = \frac{1}{2}m\left(2\dot{f}\dot{q}_1 + \dot{q}_1^2\right) - \frac{1}{2}kq_1^2'
+  prints: '\mathcal{L} = T - U = ½m\left(2\dot{f}\dot{q}_1 + \dot{q}_1^2\right) = ½m\left(2\dot{f}\dot{q}_1 + \dot{q}_1^2\right) - ½kq_1^2'
   math: true
   correction: '$\mathcal{L} = T - U = [[L]]$'
   check: >-
@@ -84,6 +86,7 @@ errata:
   where: source eq. (39)
   class: error
   quote: '\lim_{\omega_0 \to \infty} A(\omega_0, \lambda; \gamma) = \frac{F(\gamma/\omega_0)^2}{\sqrt{\left(1 - \gamma^2/\omega_0^2\right)^2 + (2\lambda\gamma)^2/\omega_0^4}} = F\left(\frac{\gamma}{\omega_0}\right)^2'
+  prints: '\lim_{\omega_0 \to \infty} A(\omega_0, \lambda; \gamma) = F(\gamma/\omega_0)^2/\sqrt{\left(1 - \gamma^2/\omega_0^2\right)^2 + (2\lambda\gamma)^2/\omega_0^4} = F(\gamma/\omega_0)^2'
   math: true
   correction: >-
     $\lim_{\omega_0 \to \infty} A = [[lim_A]]$; the intended statement is
@@ -159,6 +162,7 @@ errata:
   where: source eq. (20)
   class: typo
   quote: '\frac{1}{2}\left(\dot{q}_3^2 + 2\dot{\theta}\dot{q}\right)\frac{m}{3}d^3'
+  prints: '½\left(\dot{q}_3^2 + 2\dot{\theta}\dot{q}\right)(m/3)\,d^3'
   math: true
   correction: '$I_{zz} = [[I]]$, as in source eqs. (12) and (14).'
   check: >-
@@ -170,8 +174,9 @@ errata:
   where: source eq. (20)
   class: typo
   quote: '- \frac{1}{2}\sum_{j=1}^4 k_j\left(\ell_j - \left(\frac{h}{\sqrt{2}} - d\right)\right).'
+  prints: '-½\sum_{j=1}^4 k_j\left(\ell_j - \left(h/\sqrt{2} - d\right)\right).'
   math: true
-  correction: '$U = \frac{1}{2}\sum_{j=1}^{4} k_j \left(\ell_j - \left(h/\sqrt{2} - d\right)\right)^2$, as in source eq. (15).'
+  correction: '$U = ½\sum_{j=1}^{4} k_j \left(\ell_j - \left(h/\sqrt{2} - d\right)\right)^2$, as in source eq. (15).'
   check: >-
     With the source's $k_j = 10$ N/m, $h = 1$, $d = 0.3$, the stiffness at rest per
     translation is $[[k_full]]$ N/m from source eq. (15) but $[[k_printed]]$ from source
@@ -182,8 +187,9 @@ errata:
   where: source eq. (21)
   class: error
   quote: '\mathscr{F}_j = \frac{c}{2} \ell_j^2'
+  prints: '\mathscr{F}_j = (c/2)\,\ell_j^2'
   math: true
-  correction: '$\mathcal{F}_j = \frac{c}{2}\dot\ell_j^2$, whose rate derivative is $[[force]]$.'
+  correction: '$\mathcal{F}_j = ½c\,\dot\ell_j^2$, whose rate derivative is $[[force]]$.'
   check: >-
     $\ell_j$ depends on $q$ only, so every $\partial(c\ell_j^2/2)/\partial\dot q_i$ is zero:
     the printed function dissipates nothing.
@@ -193,6 +199,7 @@ errata:
   where: source eq. (22)
   class: ambiguity
   quote: '\sum_{j=1}^4 \frac{d\mathcal{F}_j}{d\dot{q}_i}'
+  prints: '\sum_{j=1}^4 d\mathcal{F}_j/d\dot{q}_i'
   math: true
   correction: '$\sum_{j=1}^{4} \partial\mathcal{F}_j/\partial\dot q_i$, the partial derivative at fixed $q$.'
   check: >-
@@ -204,6 +211,7 @@ errata:
   where: source eq. (17)
   class: typo
   quote: '\underline{\alpha}_{2} = \underline{r}_{cm} + d \begin{bmatrix} \cos(\pi/4 + (\theta + q_{3})) \\ \sin(\pi/4 + (\theta + q_{3})) \end{bmatrix}'
+  prints: '\underline{\alpha}_{2} = \underline{r}_{cm} + d\,\left(\cos(\pi/4 + (\theta + q_{3})),\ \sin(\pi/4 + (\theta + q_{3}))\right)^{\mathsf{T}}'
   math: true
   occurs: 2
   correction: >-
@@ -235,7 +243,7 @@ errata:
     $c = 0$: the dual axis is damped by the per-spring $c$, and $\lambda$ is not defined for
     it.
   check: >-
-    Linearised at rest, $\mathcal{F} = \sum_j \frac{c}{2}\dot\ell_j^2$ gives the damping
+    Linearised at rest, $\mathcal{F} = \sum_j ½c\,\dot\ell_j^2$ gives the damping
     $[[C]]$ per translation, so those modes decay at $[[decay]]$, not at the $c/(2m)$ that
     the single-axis $\lambda$ would suggest.
   compute: claims_dual_axis:damping_rate
@@ -314,8 +322,11 @@ errata:
   where: source eq. (43)
   class: error
   quote: '\frac{\omega_0^2}{\sqrt{(\omega_0^2 - \gamma^2)^2 + (2\lambda\gamma)^2}} - 1 - E \le 0'
+  prints: '\omega_0^2/\sqrt{(\omega_0^2 - \gamma^2)^2 + (2\lambda\gamma)^2} - 1 - E \le 0'
   math: true
-  correction: '$\left|\omega_0^2/\sqrt{(\omega_0^2 - \gamma^2)^2 + (2\lambda\gamma)^2} - 1\right| \le E$, as in source eq. (42).'
+  correction: >-
+    $\left|r - 1\right| \le E$, as in source eq. (42), with
+    $r = \omega_0^2/\sqrt{(\omega_0^2 - \gamma^2)^2 + (2\lambda\gamma)^2}$.
   check: >-
     The ratio tends to $[[lim_r]]$ as $\gamma \to \infty$, so without the absolute value the
     left side tends to $-1 - E < 0$ and every large $\gamma$ would count as linear.
@@ -400,12 +411,12 @@ errata:
   class: error
   quote: 'but the accelerometer becomes insensitive to lower frequencies'
   correction: >-
-    A higher $\omega_0$ lowers the sensitivity $|q_1/\ddot f| \approx 1/\omega_0^2$ at every
+    A higher $\omega_0$ lowers the sensitivity $\left|q_1/\ddot f\right| \approx 1/\omega_0^2$ at every
     frequency in the band alike; low frequencies are not singled out.
   check: >-
-    $\lim_{\gamma \to 0} \omega_0^2 |H| = [[lim]]$ for every $\lambda$, with
+    $\lim_{\gamma \to 0} \omega_0^2 \left|H\right| = [[lim]]$ for every $\lambda$, with
     $H = 1/(\omega_0^2 - \gamma^2 + 2i\lambda\gamma)$; at $\zeta = [[zeta]]$,
-    $\omega_0^2|H|$ is [[flat]] at $\gamma/\omega_0 = 0.01, 0.1$.
+    $\omega_0^2 \left|H\right|$ is [[flat]] at $\gamma/\omega_0 = 0.01, 0.1$.
   compute: claims_linearity:low_frequency
 
 remarks:

@@ -52,9 +52,36 @@ class ReportPrinter(LatexPrinter):
         return super()._print_Derivative(expr)
 
 
+class InlinePrinter(ReportPrinter):
+    """For math inside a sentence or a table cell: fractions on the line (a/b, ½), never
+    built up, whose small numerator and denominator would crowd the lines around them."""
+
+    def _print_Rational(self, expr):
+        if expr == sm.S.Half:
+            return "½"
+        return f"{expr.p}/{expr.q}" if expr.q != 1 else str(expr.p)
+
+    def _print_Mul(self, expr):
+        num, den = sm.fraction(expr, exact=True)
+        if den == 1 or expr.is_Rational:
+            return super()._print_Mul(expr)
+        negative = sm.Mul.make_args(num)[0].could_extract_minus_sign()
+        sign, num = ("- ", -num) if negative else ("", num)
+        top = self._print(num)
+        top = rf"\left({top}\right)" if isinstance(num, sm.Add) else top
+        bottom = self._print(den)
+        if isinstance(den, (sm.Add, sm.Mul)):
+            bottom = rf"\left({bottom}\right)"
+        return f"{sign}{top}/{bottom}"
+
 
 def latex(expr):
     return ReportPrinter().doprint(expr)
+
+
+def inline(expr):
+    """LaTeX for math in running text or a table cell (see :class:`InlinePrinter`)."""
+    return InlinePrinter().doprint(expr)
 
 
 def equal(a, b):
@@ -79,8 +106,11 @@ def equation(lhs, rhs, residual):
     return latex(lhs) + " = " + latex(rhs)
 
 
-def checked(form, derived):
-    """`form` in LaTeX, once proved equal to `derived` (for forms printed inside a sentence)."""
+def checked(form, derived, printer=latex):
+    """`form` in LaTeX, once proved equal to `derived` (for forms printed inside a sentence).
+
+    `printer` is :func:`latex`, or :func:`inline` for a table cell.
+    """
     if not equal(form, derived):
         raise AssertionError(f"the printed form {form} differs from the derivation {derived}")
-    return latex(form)
+    return printer(form)
