@@ -14,6 +14,8 @@
 #show figure.where(kind: table): set figure.caption(position: top)
 // Long tables (the errata) must be able to continue on the next page.
 #show figure.where(kind: table): set block(breakable: true)
+// A table's caption stays on the page of the table's first rows, never alone at a page foot.
+#show figure.caption.where(kind: table): it => block(sticky: true, it)
 #show link: set text(fill: rgb("#1f4e9c"))
 // A long table (the errata) breaks between rows, never inside one, and repeats its header
 // (pandoc writes it as table.header) on every page.

@@ -144,6 +144,35 @@ def test_tables_convert_without_a_warning_and_have_one_row_each(collected):
         assert "$" not in html
 
 
+def _widths(markdown):
+    return [len(c.strip(": ")) for c in markdown.splitlines()[1].strip("|").split("|")]
+
+
+def test_tables_are_left_aligned_with_a_narrow_class_column(collected):
+    records, remarks = collected
+    for text in (errata.table(records), errata.remarks_table(remarks)):
+        cells = text.splitlines()[1].strip("|").split("|")
+        assert all(c.startswith(":-") and not c.endswith(":") for c in cells)
+        html = report.pandoc(["-f", "markdown", "-t", "html", "--mathml"], text)
+        assert "text-align: center" not in html and 'style="text-align: left;"' in html
+    widths = _widths(errata.table(records))
+    assert widths[3] == min(widths) and widths[4] == max(widths)  # class narrow, check widest
+
+
+def test_no_built_up_fraction_in_a_cell(collected):
+    # An inline fraction in a cell shrinks and crowds the lines above and below it.
+    records, remarks = collected
+    for text in (errata.table(records), errata.remarks_table(remarks)):
+        for m in _MATH.finditer(text):
+            assert not re.search(r"\\[td]?frac|\\over\b|\\binom", m[1]), m[1]
+
+
+def test_long_chains_break_between_their_members():
+    assert errata._math("a = b") == "$a = b$"  # short: one span
+    long = r"T = \left(x = y\right) + " + "z" * 40 + r" = w"
+    assert errata._math(long) == ("$T$ $= \\left(x = y\\right) + " + "z" * 40 + "$ $= w$")
+
+
 @pytest.mark.parametrize("raw, cell", [
     (r"a $x|y|$ b", r"a $x\vert y\vert$ b"),
     ("f_2 * g", r"f\_2 \* g"),
@@ -154,6 +183,16 @@ def test_markdown_cells(raw, cell):
 
 
 # --- the computations, against independent expectations ------------------------------------
+
+
+def test_inline_forms_keep_fractions_on_the_line():
+    from mems_accel.derivation.printing import inline, over
+
+    h, lam, w = sm.symbols("h lambda omega_0", positive=True)
+    assert inline(over(h, sm.sqrt(2))) == r"h/\sqrt{2}"
+    assert inline(w**4 / (w**2 - 2 * lam**2)) == r"\omega_{0}^{4}/\left(\omega_{0}^{2} - 2 \lambda^{2}\right)"
+    assert inline(-cd.t / (2 * sm.pi)) == r"- t/\left(2 \pi\right)"
+    assert inline(sm.Rational(3, 10)) == "3/10"
 
 
 def test_single_axis_misprints():

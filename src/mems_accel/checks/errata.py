@@ -175,7 +175,7 @@ def table(errata):
     """The errata as a Markdown pipe table: prose columns left-aligned (the colons), relative
     widths set by the dashes (a narrow class column, the widest for the check)."""
     head = ("| where | the source prints | correction | class | check |\n"
-            f"|{'-' * 12}|{'-' * 22}|{'-' * 22}|{'-' * 10}|{'-' * 30}|").replace("|-", "|:-")
+            f"|{'-' * 11}|{'-' * 24}|{'-' * 23}|{'-' * 10}|{'-' * 28}|").replace("|-", "|:-")
     rows = [f"| {markdown(e.where)} | {_prints(e)} | {markdown(e.correction)} | {e.category} "
             f"| {markdown(e.check)} |" for e in errata]
     return "\n".join([head, *rows])

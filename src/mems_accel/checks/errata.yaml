@@ -8,7 +8,9 @@
 #               `also` lists further verbatim quotes of the same claim
 #   prints      what the table shows of it, if not the quote itself: the same text with its
 #               math typeset where the text conversion of the source lost the markup
-#   math        true when the quote is a piece of a display equation (LaTeX)
+#   math        true when the quote is a piece of a display equation (LaTeX); its `prints`
+#               writes fractions on the line and may name a long radicand D, so that a
+#               narrow column can break the chain between its members
 #   correction  Markdown with $math$; [[name]] is a value returned by the computation
 #   check       one sentence, Markdown with $math$ and [[name]] values
 #   compute     module:function in mems_accel.checks, or `quotation` when the verbatim quote
@@ -86,7 +88,7 @@ errata:
   where: source eq. (39)
   class: error
   quote: '\lim_{\omega_0 \to \infty} A(\omega_0, \lambda; \gamma) = \frac{F(\gamma/\omega_0)^2}{\sqrt{\left(1 - \gamma^2/\omega_0^2\right)^2 + (2\lambda\gamma)^2/\omega_0^4}} = F\left(\frac{\gamma}{\omega_0}\right)^2'
-  prints: '\lim_{\omega_0 \to \infty} A(\omega_0, \lambda; \gamma) = F(\gamma/\omega_0)^2/\sqrt{\left(1 - \gamma^2/\omega_0^2\right)^2 + (2\lambda\gamma)^2/\omega_0^4} = F(\gamma/\omega_0)^2'
+  prints: '\lim_{\omega_0 \to \infty} A(\omega_0, \lambda; \gamma) = F(\gamma/\omega_0)^2/\sqrt{D} = F(\gamma/\omega_0)^2,\ D = \left(1 - \gamma^2/\omega_0^2\right)^2 + (2\lambda\gamma)^2/\omega_0^4'
   math: true
   correction: >-
     $\lim_{\omega_0 \to \infty} A = [[lim_A]]$; the intended statement is
@@ -211,7 +213,7 @@ errata:
   where: source eq. (17)
   class: typo
   quote: '\underline{\alpha}_{2} = \underline{r}_{cm} + d \begin{bmatrix} \cos(\pi/4 + (\theta + q_{3})) \\ \sin(\pi/4 + (\theta + q_{3})) \end{bmatrix}'
-  prints: '\underline{\alpha}_{2} = \underline{r}_{cm} + d\,\left(\cos(\pi/4 + (\theta + q_{3})),\ \sin(\pi/4 + (\theta + q_{3}))\right)^{\mathsf{T}}'
+  prints: '\underline{\alpha}_{2} = \underline{r}_{cm} + d\,(\cos\varphi, \sin\varphi)^{\mathsf{T}},\ \varphi = \pi/4 + (\theta + q_{3})'
   math: true
   occurs: 2
   correction: >-
@@ -322,11 +324,10 @@ errata:
   where: source eq. (43)
   class: error
   quote: '\frac{\omega_0^2}{\sqrt{(\omega_0^2 - \gamma^2)^2 + (2\lambda\gamma)^2}} - 1 - E \le 0'
-  prints: '\omega_0^2/\sqrt{(\omega_0^2 - \gamma^2)^2 + (2\lambda\gamma)^2} - 1 - E \le 0'
+  prints: '\omega_0^2/\sqrt{D} - 1 - E \le 0,\ D = (\omega_0^2 - \gamma^2)^2 + (2\lambda\gamma)^2'
   math: true
   correction: >-
-    $\left|r - 1\right| \le E$, as in source eq. (42), with
-    $r = \omega_0^2/\sqrt{(\omega_0^2 - \gamma^2)^2 + (2\lambda\gamma)^2}$.
+    $\left|\omega_0^2/\sqrt{D} - 1\right| \le E$, as in source eq. (42).
   check: >-
     The ratio tends to $[[lim_r]]$ as $\gamma \to \infty$, so without the absolute value the
     left side tends to $-1 - E < 0$ and every large $\gamma$ would count as linear.
