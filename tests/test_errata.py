@@ -170,7 +170,9 @@ def test_no_built_up_fraction_in_a_cell(collected):
 def test_long_chains_break_between_their_members():
     assert errata._math("a = b") == "$a = b$"  # short: one span
     long = r"T = \left(x = y\right) + " + "z" * 40 + r" = w"
-    assert errata._math(long) == ("$T$ $= \\left(x = y\\right) + " + "z" * 40 + "$ $= w$")
+    assert errata._math(long) == ("$T$ $= \\left(x = y\\right)$ $+ " + "z" * 40 + "$ $= w$")
+    # Brackets keep what they hold together; a "+" without spaces is not a term's sign here.
+    assert errata._math("a = (b + c)" + "d" * 40) == "$a$ $= (b + c)" + "d" * 40 + "$"
 
 
 @pytest.mark.parametrize("raw, cell", [

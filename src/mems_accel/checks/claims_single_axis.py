@@ -65,7 +65,8 @@ def underdamped_solution():
     right = sm.exp(-lam * t) * (C_A * sm.sin(w * t) + C_B * sm.cos(w * t))
     factor = sm.simplify(_operator(printed) / printed)
     w_t = mul(t, sm.sqrt(add(sq(omega0), neg(sq(lam)))))
-    form = mul(sm.exp(-lam * t), add(mul(C_A, sm.sin(w_t)), mul(C_B, sm.cos(w_t))))
+    # A sum of two terms, so that a narrow column can break between them.
+    form = add(mul(C_A, sm.exp(-lam * t), sm.sin(w_t)), mul(C_B, sm.exp(-lam * t), sm.cos(w_t)))
     return {"q_h": checked(form, right, inline),
             "factor": checked(add(sq(omega0), neg(sq(lam))), factor, inline),
             "passed": bool(sm.simplify(_operator(right)) == 0

@@ -131,11 +131,12 @@ _SHORT = 40  # characters of LaTeX that fit a column on one line, roughly: never
 
 
 def _relations(latex):
-    """`latex` cut before each "=" outside every bracket: a chain of equalities, one piece each."""
+    """`latex` cut before each "=" and each " + " outside every bracket: members and terms."""
     pieces, depth, start = [], 0, 0
     for i, ch in enumerate(latex):
         depth += (ch in _OPEN) - (ch in _CLOSE)
-        if ch == "=" and depth == 0 and i > start:
+        cut = ch == "=" or (ch == "+" and latex[i - 1:i + 2] == " + ")
+        if cut and depth == 0 and i > start:
             pieces.append(latex[start:i].strip())
             start = i
     return [*pieces, latex[start:].strip()]
@@ -144,8 +145,8 @@ def _relations(latex):
 def _math(latex):
     """Inline math for a pipe-table cell, one span per member of a chain of equalities.
 
-    Separate spans let a narrow column break a long chain between its members (MathML in a
-    browser never breaks inside one), and a bare "|" would end the cell, so it becomes \\vert.
+    Separate spans let a narrow column break a long chain between its members and terms
+    (MathML in a browser never breaks inside one), and a bare "|" would end the cell, so it becomes \\vert.
     """
     latex = latex.replace(r"\|", r"\Vert ").replace("|", r"\vert ").strip()
     pieces = _relations(latex) if len(latex) > _SHORT else [latex]

@@ -52,6 +52,7 @@ errata:
   where: source eq. (25)
   class: typo
   quote: 'q_{1h} = e^{-\lambda t} \left(A \sin\left(\sqrt{\omega_0^2 - \lambda^2}\right) + B \cos\left(\sqrt{\omega_0^2 - \lambda^2}\right) \right)'
+  prints: 'q_{1h} = A e^{-\lambda t} \sin\left(\sqrt{\omega_0^2 - \lambda^2}\right) + B e^{-\lambda t} \cos\left(\sqrt{\omega_0^2 - \lambda^2}\right)'
   math: true
   correction: '$q_{1h} = [[q_h]]$'
   check: >-
