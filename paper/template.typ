@@ -14,12 +14,17 @@
 #show figure.where(kind: table): set figure.caption(position: top)
 // Long tables (the errata) must be able to continue on the next page.
 #show figure.where(kind: table): set block(breakable: true)
+// A table's caption stays on the page of the table's first rows, never alone at a page foot.
+#show figure.caption.where(kind: table): it => block(sticky: true, it)
 #show link: set text(fill: rgb("#1f4e9c"))
 // A long table (the errata) breaks between rows, never inside one, and repeats its header
 // (pandoc writes it as table.header) on every page.
 #set table.cell(breakable: false)
 #show table.cell: set par(justify: false)
 #show table.cell: set text(hyphenate: true)
+// The errata and remarks hold sentences in five columns: a smaller size keeps words whole.
+#show <tbl-errata>: set text(size: 9pt)
+#show <tbl-remarks>: set text(size: 9pt)
 
 // The title is never hyphenated: a word split across its lines reads badly.
 #align(center)[

@@ -77,9 +77,17 @@ def test_counts_by_class(collected):
 
 def test_the_missed_errata_are_there(collected):
     ids = {e.id for e in collected[0]}
-    assert {"stiff-limit", "recovery-time", "turning-packaging", "low-frequencies",
-            "three-roots", "angular-frequency", "percentage-error", "dual-damping-lambda",
-            "polynomial-split"} <= ids
+    assert {
+        "stiff-limit",
+        "recovery-time",
+        "turning-packaging",
+        "low-frequencies",
+        "three-roots",
+        "angular-frequency",
+        "percentage-error",
+        "dual-damping-lambda",
+        "polynomial-split",
+    } <= ids
 
 
 def test_possible_conversion_artefacts_are_hedged(collected):
@@ -107,8 +115,20 @@ def test_source_parameters_are_quoted(source_text):
 
 _MATH = re.compile(r"(?<!\\)\$(.+?)(?<!\\)\$")
 _GREEK = r"\b(alpha|beta|gamma|delta|lambda|omega|omega0|zeta|theta|phi|sigma|ell)\b"
-_TEXT_LEAKS = [r"\*\*", r"(?<!\\)\^", r"(?<!\\)_", "->", "<=", ">=", r"sqrt\(", "`",
-               r"\w+\(\)", r"\w+\.\w+\(", _GREEK, r"\bseed\b"]
+_TEXT_LEAKS = [
+    r"\*\*",
+    r"(?<!\\)\^",
+    r"(?<!\\)_",
+    "->",
+    "<=",
+    ">=",
+    r"sqrt\(",
+    "`",
+    r"\w+\(\)",
+    r"\w+\.\w+\(",
+    _GREEK,
+    r"\bseed\b",
+]
 _MATH_LEAKS = [r"\*\*", "->", "<=", ">=", r"sqrt\(", r"\boo\b", r"(?<!\\)\b(lambda|omega|gamma)"]
 
 
@@ -118,13 +138,21 @@ def _leaks(markdown):
         text = _MATH.sub(" ", line).replace("\\_", "").replace("\\^", "")
         problems += [p for p in _TEXT_LEAKS if re.search(p, text)]
         problems += [p for m in _MATH.finditer(line) for p in _MATH_LEAKS if re.search(p, m[1])]
-        problems += ["$digit" for m in _MATH.finditer(line) if line[m.end():m.end() + 1].isdigit()]
+        problems += [
+            "$digit" for m in _MATH.finditer(line) if line[m.end() : m.end() + 1].isdigit()
+        ]
     return problems
 
 
 def test_the_guard_catches_known_bad_cells():
-    for bad in ["d**2*m/12", "omega_0^2 <= 2 lambda^2", "lim_{gamma->oo}",
-                "single_axis.resonance() is None", "`eom_without_fdot2`", "$\\gamma$1"]:
+    for bad in [
+        "d**2*m/12",
+        "omega_0^2 <= 2 lambda^2",
+        "lim_{gamma->oo}",
+        "single_axis.resonance() is None",
+        "`eom_without_fdot2`",
+        "$\\gamma$1",
+    ]:
         assert _leaks(f"h\nh\n| {bad} |"), bad
     assert not _leaks("h\nh\n| $\\lambda^2 \\le \\omega_0^2$ and $x_1$ |")
 
@@ -144,11 +172,45 @@ def test_tables_convert_without_a_warning_and_have_one_row_each(collected):
         assert "$" not in html
 
 
-@pytest.mark.parametrize("raw, cell", [
-    (r"a $x|y|$ b", r"a $x\vert y\vert$ b"),
-    ("f_2 * g", r"f\_2 \* g"),
-    ("$x$2", "$x$ 2"),
-])
+def _widths(markdown):
+    return [len(c.strip(": ")) for c in markdown.splitlines()[1].strip("|").split("|")]
+
+
+def test_tables_are_left_aligned_with_a_narrow_class_column(collected):
+    records, remarks = collected
+    for text in (errata.table(records), errata.remarks_table(remarks)):
+        cells = text.splitlines()[1].strip("|").split("|")
+        assert all(c.startswith(":-") and not c.endswith(":") for c in cells)
+        html = report.pandoc(["-f", "markdown", "-t", "html", "--mathml"], text)
+        assert "text-align: center" not in html and 'style="text-align: left;"' in html
+    widths = _widths(errata.table(records))
+    assert widths[3] == min(widths) and widths[4] == max(widths)  # class narrow, check widest
+
+
+def test_no_built_up_fraction_in_a_cell(collected):
+    # An inline fraction in a cell shrinks and crowds the lines above and below it.
+    records, remarks = collected
+    for text in (errata.table(records), errata.remarks_table(remarks)):
+        for m in _MATH.finditer(text):
+            assert not re.search(r"\\[td]?frac|\\over\b|\\binom", m[1]), m[1]
+
+
+def test_long_chains_break_between_their_members():
+    assert errata._math("a = b") == "$a = b$"  # short: one span
+    long = r"T = \left(x = y\right) + " + "z" * 40 + r" = w"
+    assert errata._math(long) == ("$T$ $= \\left(x = y\\right)$ $+ " + "z" * 40 + "$ $= w$")
+    # Brackets keep what they hold together; a "+" without spaces is not a term's sign here.
+    assert errata._math("a = (b + c)" + "d" * 40) == "$a$ $= (b + c)" + "d" * 40 + "$"
+
+
+@pytest.mark.parametrize(
+    "raw, cell",
+    [
+        (r"a $x|y|$ b", r"a $x\vert y\vert$ b"),
+        ("f_2 * g", r"f\_2 \* g"),
+        ("$x$2", "$x$ 2"),
+    ],
+)
 def test_markdown_cells(raw, cell):
     assert errata.markdown(raw) == cell
 
@@ -156,12 +218,30 @@ def test_markdown_cells(raw, cell):
 # --- the computations, against independent expectations ------------------------------------
 
 
+def test_inline_forms_keep_fractions_on_the_line():
+    from mems_accel.derivation.printing import inline, over
+
+    h, lam, w = sm.symbols("h lambda omega_0", positive=True)
+    assert inline(over(h, sm.sqrt(2))) == r"h/\sqrt{2}"
+    assert (
+        inline(w**4 / (w**2 - 2 * lam**2))
+        == r"\omega_{0}^{4}/\left(\omega_{0}^{2} - 2 \lambda^{2}\right)"
+    )
+    assert inline(-cd.t / (2 * sm.pi)) == r"- t/\left(2 \pi\right)"
+    assert inline(sm.Rational(3, 10)) == "3/10"
+
+
 def test_single_axis_misprints():
     assert cs.kinetic_energy()["passed"] and cs.lagrangian()["passed"]
-    assert cs.kinetic_energy()["gap"] == r"\frac{\dot{f}^{2} m}{2}"
+    # The dropped term is ½mḟ², printed as a physicist writes it, with the ½ in front.
+    assert cs.kinetic_energy()["gap"] == r"½ m \dot{f}^{2}"
+    assert cs.lagrangian()["L"] == (
+        r"½ m \left(\dot{f} + \dot{q}_{1}\right)^{2}"
+        r" - ½ k q_{1}^{2}"
+    )
     # eq. (25) as printed: the operator multiplies it by ω₀² − λ² (worked by hand).
     r = cs.underdamped_solution()
-    assert r["passed"] and r["factor"] == r"- \lambda^{2} + \omega_{0}^{2}"
+    assert r["passed"] and r["factor"] == r"\omega_{0}^{2} - \lambda^{2}"
     assert cs.phase_range()["passed"]
 
 
@@ -210,18 +290,24 @@ def test_zeta_opt_is_where_the_peak_touches_the_band():
 
 def test_linearity_claims():
     assert cl.percentage()["value"] == "0.05"
-    for f in (cl.absolute_value, cl.series_order, cl.tolerance_letter, cl.recovery,
-              cl.low_frequency):
+    for f in (
+        cl.absolute_value,
+        cl.series_order,
+        cl.tolerance_letter,
+        cl.recovery,
+        cl.low_frequency,
+    ):
         assert f()["passed"], f.__name__
-    assert cl.tolerance_letter()["rest"] == "- E + N"
+    assert cl.tolerance_letter()["rest"] == "N - E"
 
 
 def test_upper_bound_counts_distinct_cases():
     # ζ = 0.5 and 0.05 (twice each as given) with 2ζ² < 1: two distinct ζ times two E.
     r = cl.upper_bound([0.5, 0.5, 0.05, 0.05, 1.0], [0.01, 0.1])
     assert r["n"] == "4"
-    above = sum(cl.gamma_max_series(z, e) > _gamma_max_scan(z, e)
-                for z in (0.5, 0.05) for e in (0.01, 0.1))
+    above = sum(
+        cl.gamma_max_series(z, e) > _gamma_max_scan(z, e) for z in (0.5, 0.05) for e in (0.01, 0.1)
+    )
     assert r["above"] == str(above)
 
 
@@ -246,8 +332,16 @@ def test_recovery_time_constants_by_hand():
 
 
 def test_dual_axis_claims():
-    for f in (cd.inertia, cd.dissipation_of_lengths, cd.rotation_energy, cd.partial_derivative,
-              cd.vertices_complete, cd.half_diagonal, cd.theta_precedence, cd.angular_velocity):
+    for f in (
+        cd.inertia,
+        cd.dissipation_of_lengths,
+        cd.rotation_energy,
+        cd.partial_derivative,
+        cd.vertices_complete,
+        cd.half_diagonal,
+        cd.theta_precedence,
+        cd.angular_velocity,
+    ):
         assert f()["passed"], f.__name__
 
 
@@ -266,12 +360,13 @@ def test_natural_frequencies_by_hand():
 
 def test_dual_axis_damping_and_turning():
     r = cd.damping_rate()
-    assert r["C"] == "2 c" and r["decay"] == r"\frac{c}{m}"
+    assert r["C"] == "2 c" and r["decay"] == "c/m"
     assert cd.turning_packaging()["passed"]
     # A check that can fail: a packaging turned about a point off its centre would stretch
     # the springs; here, moving the mass off-centre by q₁ stretches them at once.
-    stretched = [lj.subs({cd.Q[0]: sm.Rational(1, 10), cd.Q[1]: 0, cd.Q[2]: 0})
-                 for lj in cd.lengths()]
+    stretched = [
+        lj.subs({cd.Q[0]: sm.Rational(1, 10), cd.Q[1]: 0, cd.Q[2]: 0}) for lj in cd.lengths()
+    ]
     rest = cd.h / sm.sqrt(2) - cd.d
     values = {**cd.SOURCE_DEVICE, cd.theta: 0}
     assert any(abs(float((lj - rest).subs(values))) > 1e-3 for lj in stretched)

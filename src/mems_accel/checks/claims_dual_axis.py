@@ -12,6 +12,9 @@ import math
 import numpy as np
 import sympy as sm
 
+# The printer only: each printed form is proved equal to the value computed here.
+from mems_accel.derivation.printing import add, checked, inline, mul, over, sq
+
 m, h, d, c, k = sm.symbols("m h d c k", positive=True)
 theta, t = sm.symbols("theta t", real=True)
 Q = sm.symbols("q_1:4", real=True)  # q₁, q₂ [m], q₃ [rad]
@@ -62,7 +65,10 @@ def square_inertia(half_diagonal):
 def inertia():
     """Source eq. (20) has (m/3)d³; the integral over the square gives m d²/3, as in eq. (12)."""
     I = square_inertia(d)
-    return {"I": sm.latex(I), "passed": bool(sm.simplify(I - m * d**2 / 3) == 0)}
+    return {
+        "I": checked(over(mul(m, sq(d)), 3), I, inline),
+        "passed": bool(sm.simplify(I - m * d**2 / 3) == 0),
+    }
 
 
 def square_dropped(k_value=10):
@@ -71,9 +77,14 @@ def square_dropped(k_value=10):
     full = _hessian(potential([k] * 4), Q[:2], values)
     printed = _hessian(potential([k] * 4, squared=False), Q[:2], values)
     rest = float((h / sm.sqrt(2) - d).subs(values))
-    return {"k_full": f"{full[0, 0]:.3g}", "k_printed": f"{printed[0, 0]:.3g}",
-            "passed": bool(np.allclose(full, 2 * k_value * np.eye(2), rtol=1e-12)
-                           and np.allclose(printed, k_value / rest * np.eye(2), rtol=1e-12))}
+    return {
+        "k_full": f"{full[0, 0]:.3g}",
+        "k_printed": f"{printed[0, 0]:.3g}",
+        "passed": bool(
+            np.allclose(full, 2 * k_value * np.eye(2), rtol=1e-12)
+            and np.allclose(printed, k_value / rest * np.eye(2), rtol=1e-12)
+        ),
+    }
 
 
 def dissipation_of_lengths():
@@ -82,16 +93,21 @@ def dissipation_of_lengths():
     zero = all(sm.diff(c * lj**2 / 2, qd) == 0 for lj in ells for qd in QD)
     ell = sm.Function("ell")(t)
     rate = sm.diff(c * ell.diff(t) ** 2 / 2, ell.diff(t))
-    return {"force": sm.latex(rate.subs(ell.diff(t), sm.Symbol(r"\dot{\ell}_j"))),
-            "passed": bool(zero and rate == c * ell.diff(t))}
+    return {
+        "force": inline(mul(c, sm.Symbol(r"\dot{\ell}_j"))),
+        "passed": bool(zero and rate == c * ell.diff(t)),
+    }
 
 
 def rotation_energy():
     """Source eqs. (13)–(14): (θ̇ + q̇₃)² − (q̇₃² + 2θ̇q̇₃) = θ̇², which no q̇ enters."""
     th_dot = sm.Symbol(r"\dot{\theta}")
     gap = sm.expand((th_dot + QD[2]) ** 2 - (QD[2] ** 2 + 2 * th_dot * QD[2]))
-    return {"full": sm.latex((th_dot + QD[2]) ** 2), "gap": sm.latex(gap),
-            "passed": bool(gap == th_dot**2)}
+    return {
+        "full": inline(sq(add(th_dot, QD[2]))),
+        "gap": inline(gap),
+        "passed": bool(gap == th_dot**2),
+    }
 
 
 def partial_derivative():
@@ -107,14 +123,18 @@ def source_vertices():
     """Source eqs. (16)–(19) as printed (eq. (17) once), α relative to r_cm, β to the centre."""
     a, s = sm.pi / 4, theta + Q[2]
     R2 = h / sm.sqrt(2)
-    alpha = (d * sm.Matrix([sm.cos(a - s), -sm.sin(a - s)]),
-             d * sm.Matrix([sm.cos(a + s), sm.sin(a + s)]),
-             d * sm.Matrix([-sm.sin(a + s), sm.cos(a + s)]),
-             -d * sm.Matrix([sm.sin(a - s), sm.cos(a - s)]))
-    beta = (R2 * sm.Matrix([sm.cos(a - theta), -sm.sin(a - theta)]),
-            R2 * sm.Matrix([sm.cos(a + theta), sm.sin(a + theta)]),
-            R2 * sm.Matrix([-sm.sin(a + theta), sm.cos(a + theta)]),
-            -R2 * sm.Matrix([sm.cos(a + theta), sm.sin(a + theta)]))
+    alpha = (
+        d * sm.Matrix([sm.cos(a - s), -sm.sin(a - s)]),
+        d * sm.Matrix([sm.cos(a + s), sm.sin(a + s)]),
+        d * sm.Matrix([-sm.sin(a + s), sm.cos(a + s)]),
+        -d * sm.Matrix([sm.sin(a - s), sm.cos(a - s)]),
+    )
+    beta = (
+        R2 * sm.Matrix([sm.cos(a - theta), -sm.sin(a - theta)]),
+        R2 * sm.Matrix([sm.cos(a + theta), sm.sin(a + theta)]),
+        R2 * sm.Matrix([-sm.sin(a + theta), sm.cos(a + theta)]),
+        -R2 * sm.Matrix([sm.cos(a + theta), sm.sin(a + theta)]),
+    )
     return alpha, beta
 
 
@@ -123,8 +143,10 @@ def vertices_complete():
     alpha, beta = source_vertices()
     ours_a = [d * _rot(theta + Q[2]) * u / sm.sqrt(2) for u in CORNERS]
     ours_b = [h * _rot(theta) * u / 2 for u in CORNERS]
-    same = all(sm.simplify(sm.expand_trig(x - y)) == sm.zeros(2, 1)
-               for x, y in zip(alpha + beta, ours_a + ours_b))
+    same = all(
+        sm.simplify(sm.expand_trig(x - y)) == sm.zeros(2, 1)
+        for x, y in zip(alpha + beta, ours_a + ours_b)
+    )
     return {"n": str(len(alpha)), "passed": bool(same)}
 
 
@@ -133,8 +155,10 @@ def half_diagonal():
     alpha, _ = source_vertices()
     radii = all(sm.simplify(a.dot(a)) == d**2 for a in alpha)
     wrong = square_inertia(d / 2)
-    return {"I_diagonal": sm.latex(wrong),
-            "passed": bool(radii and sm.simplify(wrong - m * d**2 / 12) == 0)}
+    return {
+        "I_diagonal": checked(over(mul(m, sq(d)), 12), wrong, inline),
+        "passed": bool(radii and sm.simplify(wrong - m * d**2 / 12) == 0),
+    }
 
 
 def natural_frequencies(k_value=10):
@@ -144,25 +168,33 @@ def natural_frequencies(k_value=10):
     M = np.diag([1.0, 1.0, 0.3**2 / 3])  # m, m, m d²/3 with m = 1, d = 0.3
     omega_sq = np.sort(np.linalg.eigvals(np.linalg.solve(M, K)).real)
     w = math.sqrt(omega_sq[-1])
-    return {"omega": f"{w:.3f}", "hz": f"{w / (2 * math.pi):.3f}", "k": f"{k_value:g}",
-            "printed_hz": f"{math.sqrt(k_value):.3f}",
-            "passed": bool(np.allclose(omega_sq, [0, 2 * k_value, 2 * k_value], rtol=1e-12,
-                                       atol=1e-9 * k_value))}
+    return {
+        "omega": f"{w:.3f}",
+        "hz": f"{w / (2 * math.pi):.3f}",
+        "k": f"{k_value:g}",
+        "printed_hz": f"{math.sqrt(k_value):.3f}",
+        "passed": bool(
+            np.allclose(omega_sq, [0, 2 * k_value, 2 * k_value], rtol=1e-12, atol=1e-9 * k_value)
+        ),
+    }
 
 
 def theta_precedence():
     """Source §2.3.1: t/2π read left to right is πt/2; the intended rate is t/(2π)."""
     left_to_right = sm.parse_expr("t/2*pi", local_dict={"t": t})
     intended = t / (2 * sm.pi)
-    return {"literal": sm.latex(left_to_right), "intended": sm.latex(intended),
-            "period": f"{4 * math.pi ** 2:.1f}",
-            "passed": bool(sm.simplify(left_to_right - intended) != 0)}
+    return {
+        "literal": checked(over(mul(sm.pi, t), 2), left_to_right, inline),
+        "intended": inline(intended),
+        "period": f"{4 * math.pi**2:.1f}",
+        "passed": bool(sm.simplify(left_to_right - intended) != 0),
+    }
 
 
 def angular_velocity():
     """After source eq. (9): Ω_z = d(q₃ + θ)/dt is a rate of turning, constant for θ = t/(2π)."""
     omega_z = sm.diff(t / (2 * sm.pi), t)
-    return {"omega_z": sm.latex(omega_z), "passed": bool(not omega_z.has(t))}
+    return {"omega_z": inline(omega_z), "passed": bool(not omega_z.has(t))}
 
 
 def damping_rate():
@@ -172,8 +204,11 @@ def damping_rate():
     C = _hessian(F.subs(c, 1), QD, SOURCE_DEVICE)  # per unit c
     # m q̈ + C q̇ + K q = 0 decays at C/(2m) per translation: with C = 2c, at c/m.
     per_c = sm.nsimplify(C[0, 0])
-    return {"C": sm.latex(per_c * c), "decay": sm.latex(per_c / 2 * c / m),
-            "passed": bool(np.allclose(C, np.diag([2.0, 2.0, 0.0]), atol=1e-12))}
+    return {
+        "C": inline(per_c * c),
+        "decay": inline(per_c / 2 * c / m),
+        "passed": bool(np.allclose(C, np.diag([2.0, 2.0, 0.0]), atol=1e-12)),
+    }
 
 
 def turning_packaging(springs=(7, 9, 11, 13)):

@@ -17,8 +17,10 @@ import yaml
 # Imported by name (not looked up at run time) so that the workflow sees the dependency.
 from mems_accel.checks import claims_dual_axis, claims_linearity, claims_single_axis
 
-MODULES = {m.__name__.rsplit(".", 1)[-1]: m
-           for m in (claims_single_axis, claims_dual_axis, claims_linearity)}
+MODULES = {
+    m.__name__.rsplit(".", 1)[-1]: m
+    for m in (claims_single_axis, claims_dual_axis, claims_linearity)
+}
 DATA = Path(__file__).with_name("errata.yaml")
 CLASSES = ("error", "ambiguity", "typo")
 _VALUE = re.compile(r"\[\[(\w+)\]\]")
@@ -65,9 +67,14 @@ def inputs(data, tolerances):
     """
     p = data["source_parameters"]
     zetas = [(lam / (k / p["m"]) ** 0.5) for k in p["k"] for lam in p["lam"]]
-    return {"source_k": p["k"], "source_lam": p["lam"], "source_m": p["m"],
-            "source_zetas": zetas, "tolerances": list(tolerances),
-            "tolerance": sorted(tolerances)[len(tolerances) // 2]}
+    return {
+        "source_k": p["k"],
+        "source_lam": p["lam"],
+        "source_m": p["m"],
+        "source_zetas": zetas,
+        "tolerances": list(tolerances),
+        "tolerance": sorted(tolerances)[len(tolerances) // 2],
+    }
 
 
 def _compute(entry, args):
@@ -94,13 +101,17 @@ def record(entry, args, category=None):
     if category not in (*CLASSES, "remark"):
         raise ValueError(f"erratum {entry['id']!r}: unknown class {category!r}")
     return Erratum(
-        id=entry["id"], where=entry["where"], category=category,
+        id=entry["id"],
+        where=entry["where"],
+        category=category,
         quote=" ".join(entry["quote"].split()),
         prints=" ".join(entry.get("prints", entry["quote"]).split()),
         math=bool(entry.get("math", False)),
         correction=_fill(entry["correction"], values, entry["id"]),
         check=_fill(entry["check"], values, entry["id"]),
-        passed=bool(values["passed"]), computed=entry["compute"] != "quotation")
+        passed=bool(values["passed"]),
+        computed=entry["compute"] != "quotation",
+    )
 
 
 def collect(tolerances, data=None):
@@ -126,17 +137,38 @@ def counts(errata):
 # --- Markdown for the report -----------------------------------------------------------------
 
 
+_OPEN, _CLOSE = "{([", "})]"
+_SHORT = 40  # characters of LaTeX that fit a column on one line, roughly: never cut
+
+
+def _relations(latex):
+    """`latex` cut before each "=" and each " + " outside every bracket: members and terms."""
+    pieces, depth, start = [], 0, 0
+    for i, ch in enumerate(latex):
+        depth += (ch in _OPEN) - (ch in _CLOSE)
+        cut = ch == "=" or (ch == "+" and latex[i - 1 : i + 2] == " + ")
+        if cut and depth == 0 and i > start:
+            pieces.append(latex[start:i].strip())
+            start = i
+    return [*pieces, latex[start:].strip()]
+
+
 def _math(latex):
-    """Inline math for a pipe-table cell: a bare "|" would end the cell, so it becomes \\vert."""
-    latex = latex.replace(r"\|", r"\Vert ").replace("|", r"\vert ")
-    return f"${latex.strip()}$"
+    """Inline math for a pipe-table cell, one span per member of a chain of equalities.
+
+    Separate spans let a narrow column break a long chain between its members and terms
+    (MathML in a browser never breaks inside one), and a bare "|" would end the cell, so it becomes \\vert.
+    """
+    latex = latex.replace(r"\|", r"\Vert ").replace("|", r"\vert ").strip()
+    pieces = _relations(latex) if len(latex) > _SHORT else [latex]
+    return " ".join(f"${piece}$" for piece in pieces)
 
 
 def markdown(text):
     """Markdown with inline math: text outside math escaped, math made safe for a table cell."""
     out, end = [], 0
     for m in _MATH.finditer(text):
-        out += [_escape(text[end:m.start()]), _math(m[1])]
+        out += [_escape(text[end : m.start()]), _math(m[1])]
         end = m.end()
     out.append(_escape(text[end:]))
     return "".join(out)
@@ -152,18 +184,28 @@ def _prints(e):
 
 
 def table(errata):
-    """The errata as a Markdown pipe table (the dashes set the relative column widths)."""
-    head = ("| where (source) | the source prints | correction | class | check |\n"
-            "|--------|--------------|--------------|-----|----------------|")
-    rows = [f"| {markdown(e.where)} | {_prints(e)} | {markdown(e.correction)} | {e.category} "
-            f"| {markdown(e.check)} |" for e in errata]
+    """The errata as a Markdown pipe table: prose columns left-aligned (the colons), relative
+    widths set by the dashes (a narrow class column, the widest for the check)."""
+    head = (
+        "| where | the source prints | correction | class | check |\n"
+        f"|{'-' * 11}|{'-' * 24}|{'-' * 23}|{'-' * 10}|{'-' * 28}|"
+    ).replace("|-", "|:-")
+    rows = [
+        f"| {markdown(e.where)} | {_prints(e)} | {markdown(e.correction)} | {e.category} "
+        f"| {markdown(e.check)} |"
+        for e in errata
+    ]
     return "\n".join([head, *rows])
 
 
 def remarks_table(remarks):
-    """The remarks (not errors) as a Markdown pipe table."""
-    head = ("| where (source) | the source prints | remark | check |\n"
-            "|--------|------------|----------------|--------------|")
-    rows = [f"| {markdown(e.where)} | {_prints(e)} | {markdown(e.correction)} "
-            f"| {markdown(e.check)} |" for e in remarks]
+    """The remarks (not errors) as a Markdown pipe table, aligned and sized as :func:`table`."""
+    head = (
+        "| where | the source prints | remark | check |\n"
+        f"|{'-' * 14}|{'-' * 24}|{'-' * 32}|{'-' * 28}|"
+    ).replace("|-", "|:-")
+    rows = [
+        f"| {markdown(e.where)} | {_prints(e)} | {markdown(e.correction)} | {markdown(e.check)} |"
+        for e in remarks
+    ]
     return "\n".join([head, *rows])

@@ -8,7 +8,9 @@
 #               `also` lists further verbatim quotes of the same claim
 #   prints      what the table shows of it, if not the quote itself: the same text with its
 #               math typeset where the text conversion of the source lost the markup
-#   math        true when the quote is a piece of a display equation (LaTeX)
+#   math        true when the quote is a piece of a display equation (LaTeX); its `prints`
+#               writes fractions on the line and may name a long radicand D, so that a
+#               narrow column can break the chain between its members
 #   correction  Markdown with $math$; [[name]] is a value returned by the computation
 #   check       one sentence, Markdown with $math$ and [[name]] values
 #   compute     module:function in mems_accel.checks, or `quotation` when the verbatim quote
@@ -26,6 +28,7 @@ errata:
   where: source eq. (3)
   class: error
   quote: 'T = \frac{1}{2}m\left(\frac{d}{dt}(f(t) + q_1)\right)^2 = \frac{1}{2}m\left(2\dot{f}\dot{q}_1 + \dot{q}_1^2\right)'
+  prints: 'T = ½m\left(d(f(t) + q_1)/dt\right)^2 = ½m\left(2\dot{f}\dot{q}_1 + \dot{q}_1^2\right)'
   math: true
   correction: '$T = [[T]]$; the printed right-hand side is $T - [[gap]]$.'
   check: >-
@@ -37,6 +40,7 @@ errata:
   where: source eq. (4)
   class: typo
   quote: '\mathcal{L} = T - U = \frac{1}{2}m\left(2\dot{f}\dot{q}_1 + \dot{q}_1^2\right) = \frac{1}{2}m\left(2\dot{f}\dot{q}_1 + \dot{q}_1^2\right) - \frac{1}{2}kq_1^2'
+  prints: '\mathcal{L} = T - U = ½m\left(2\dot{f}\dot{q}_1 + \dot{q}_1^2\right) = ½m\left(2\dot{f}\dot{q}_1 + \dot{q}_1^2\right) - ½kq_1^2'
   math: true
   correction: '$\mathcal{L} = T - U = [[L]]$'
   check: >-
@@ -48,6 +52,7 @@ errata:
   where: source eq. (25)
   class: typo
   quote: 'q_{1h} = e^{-\lambda t} \left(A \sin\left(\sqrt{\omega_0^2 - \lambda^2}\right) + B \cos\left(\sqrt{\omega_0^2 - \lambda^2}\right) \right)'
+  prints: 'q_{1h} = A e^{-\lambda t} \sin\left(\sqrt{\omega_0^2 - \lambda^2}\right) + B e^{-\lambda t} \cos\left(\sqrt{\omega_0^2 - \lambda^2}\right)'
   math: true
   correction: '$q_{1h} = [[q_h]]$'
   check: >-
@@ -84,6 +89,7 @@ errata:
   where: source eq. (39)
   class: error
   quote: '\lim_{\omega_0 \to \infty} A(\omega_0, \lambda; \gamma) = \frac{F(\gamma/\omega_0)^2}{\sqrt{\left(1 - \gamma^2/\omega_0^2\right)^2 + (2\lambda\gamma)^2/\omega_0^4}} = F\left(\frac{\gamma}{\omega_0}\right)^2'
+  prints: '\lim_{\omega_0 \to \infty} A(\omega_0, \lambda; \gamma) = F(\gamma/\omega_0)^2/\sqrt{D} = F(\gamma/\omega_0)^2,\ D = \left(1 - \gamma^2/\omega_0^2\right)^2 + (2\lambda\gamma)^2/\omega_0^4'
   math: true
   correction: >-
     $\lim_{\omega_0 \to \infty} A = [[lim_A]]$; the intended statement is
@@ -159,6 +165,7 @@ errata:
   where: source eq. (20)
   class: typo
   quote: '\frac{1}{2}\left(\dot{q}_3^2 + 2\dot{\theta}\dot{q}\right)\frac{m}{3}d^3'
+  prints: '½\left(\dot{q}_3^2 + 2\dot{\theta}\dot{q}\right)(m/3)\,d^3'
   math: true
   correction: '$I_{zz} = [[I]]$, as in source eqs. (12) and (14).'
   check: >-
@@ -170,8 +177,9 @@ errata:
   where: source eq. (20)
   class: typo
   quote: '- \frac{1}{2}\sum_{j=1}^4 k_j\left(\ell_j - \left(\frac{h}{\sqrt{2}} - d\right)\right).'
+  prints: '-½\sum_{j=1}^4 k_j\left(\ell_j - \left(h/\sqrt{2} - d\right)\right).'
   math: true
-  correction: '$U = \frac{1}{2}\sum_{j=1}^{4} k_j \left(\ell_j - \left(h/\sqrt{2} - d\right)\right)^2$, as in source eq. (15).'
+  correction: '$U = ½\sum_{j=1}^{4} k_j \left(\ell_j - \left(h/\sqrt{2} - d\right)\right)^2$, as in source eq. (15).'
   check: >-
     With the source's $k_j = 10$ N/m, $h = 1$, $d = 0.3$, the stiffness at rest per
     translation is $[[k_full]]$ N/m from source eq. (15) but $[[k_printed]]$ from source
@@ -182,8 +190,9 @@ errata:
   where: source eq. (21)
   class: error
   quote: '\mathscr{F}_j = \frac{c}{2} \ell_j^2'
+  prints: '\mathscr{F}_j = (c/2)\,\ell_j^2'
   math: true
-  correction: '$\mathcal{F}_j = \frac{c}{2}\dot\ell_j^2$, whose rate derivative is $[[force]]$.'
+  correction: '$\mathcal{F}_j = ½c\,\dot\ell_j^2$, whose rate derivative is $[[force]]$.'
   check: >-
     $\ell_j$ depends on $q$ only, so every $\partial(c\ell_j^2/2)/\partial\dot q_i$ is zero:
     the printed function dissipates nothing.
@@ -193,6 +202,7 @@ errata:
   where: source eq. (22)
   class: ambiguity
   quote: '\sum_{j=1}^4 \frac{d\mathcal{F}_j}{d\dot{q}_i}'
+  prints: '\sum_{j=1}^4 d\mathcal{F}_j/d\dot{q}_i'
   math: true
   correction: '$\sum_{j=1}^{4} \partial\mathcal{F}_j/\partial\dot q_i$, the partial derivative at fixed $q$.'
   check: >-
@@ -204,6 +214,7 @@ errata:
   where: source eq. (17)
   class: typo
   quote: '\underline{\alpha}_{2} = \underline{r}_{cm} + d \begin{bmatrix} \cos(\pi/4 + (\theta + q_{3})) \\ \sin(\pi/4 + (\theta + q_{3})) \end{bmatrix}'
+  prints: '\underline{\alpha}_{2} = \underline{r}_{cm} + d\,(\cos\varphi, \sin\varphi)^{\mathsf{T}},\ \varphi = \pi/4 + (\theta + q_{3})'
   math: true
   occurs: 2
   correction: >-
@@ -235,7 +246,7 @@ errata:
     $c = 0$: the dual axis is damped by the per-spring $c$, and $\lambda$ is not defined for
     it.
   check: >-
-    Linearised at rest, $\mathcal{F} = \sum_j \frac{c}{2}\dot\ell_j^2$ gives the damping
+    Linearised at rest, $\mathcal{F} = \sum_j ½c\,\dot\ell_j^2$ gives the damping
     $[[C]]$ per translation, so those modes decay at $[[decay]]$, not at the $c/(2m)$ that
     the single-axis $\lambda$ would suggest.
   compute: claims_dual_axis:damping_rate
@@ -314,8 +325,10 @@ errata:
   where: source eq. (43)
   class: error
   quote: '\frac{\omega_0^2}{\sqrt{(\omega_0^2 - \gamma^2)^2 + (2\lambda\gamma)^2}} - 1 - E \le 0'
+  prints: '\omega_0^2/\sqrt{D} - 1 - E \le 0,\ D = (\omega_0^2 - \gamma^2)^2 + (2\lambda\gamma)^2'
   math: true
-  correction: '$\left|\omega_0^2/\sqrt{(\omega_0^2 - \gamma^2)^2 + (2\lambda\gamma)^2} - 1\right| \le E$, as in source eq. (42).'
+  correction: >-
+    $\left|\omega_0^2/\sqrt{D} - 1\right| \le E$, as in source eq. (42).
   check: >-
     The ratio tends to $[[lim_r]]$ as $\gamma \to \infty$, so without the absolute value the
     left side tends to $-1 - E < 0$ and every large $\gamma$ would count as linear.
@@ -400,12 +413,12 @@ errata:
   class: error
   quote: 'but the accelerometer becomes insensitive to lower frequencies'
   correction: >-
-    A higher $\omega_0$ lowers the sensitivity $|q_1/\ddot f| \approx 1/\omega_0^2$ at every
+    A higher $\omega_0$ lowers the sensitivity $\left|q_1/\ddot f\right| \approx 1/\omega_0^2$ at every
     frequency in the band alike; low frequencies are not singled out.
   check: >-
-    $\lim_{\gamma \to 0} \omega_0^2 |H| = [[lim]]$ for every $\lambda$, with
+    $\lim_{\gamma \to 0} \omega_0^2 \left|H\right| = [[lim]]$ for every $\lambda$, with
     $H = 1/(\omega_0^2 - \gamma^2 + 2i\lambda\gamma)$; at $\zeta = [[zeta]]$,
-    $\omega_0^2|H|$ is [[flat]] at $\gamma/\omega_0 = 0.01, 0.1$.
+    $\omega_0^2 \left|H\right|$ is [[flat]] at $\gamma/\omega_0 = 0.01, 0.1$.
   compute: claims_linearity:low_frequency
 
 remarks:
