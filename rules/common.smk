@@ -31,11 +31,13 @@ envvars:
 # --config values over those.
 try:
     config.clear()
-    config.update(mconfig.load_layers(
-        [CHECKOUT / paths.CONFIG, *workflow.config_settings.configfiles],
-        workflow.config_settings.config,
-        mconfig.load_schema(CHECKOUT / paths.SCHEMA),
-    ))
+    config.update(
+        mconfig.load_layers(
+            [CHECKOUT / paths.CONFIG, *workflow.config_settings.configfiles],
+            workflow.config_settings.config,
+            mconfig.load_schema(CHECKOUT / paths.SCHEMA),
+        )
+    )
 except mconfig.ConfigError as err:
     raise WorkflowError(str(err)) from None
 
@@ -51,7 +53,9 @@ def code(*modules):
 
 
 def _strings(files):
-    return {role: [str(p) for p in f] if isinstance(f, list) else str(f) for role, f in files.items()}
+    return {
+        role: [str(p) for p in f] if isinstance(f, list) else str(f) for role, f in files.items()
+    }
 
 
 def caption_file(figure):
@@ -65,8 +69,11 @@ NOTEBOOK_RUNNER = paths.PACKAGE / "pipeline" / "notebook.py"
 def nb_input(name):
     """Notebook source, the code it runs and the files it reads."""
     step = STEPS[name]
-    return {"notebook": source(step.notebook), "code": code(step.notebook, NOTEBOOK_RUNNER),
-            **_strings(inputs_of(step, config))}
+    return {
+        "notebook": source(step.notebook),
+        "code": code(step.notebook, NOTEBOOK_RUNNER),
+        **_strings(inputs_of(step, config)),
+    }
 
 
 def nb_output(name):
@@ -78,13 +85,18 @@ def nb_output(name):
 def nb_spec(name):
     """What the notebook receives: its config sections and its (relative) input and output paths."""
     step = STEPS[name]
-    spec = {"params": params_of(step, config), "inputs": _strings(inputs_of(step, config)),
-            "outputs": _strings(step.output)}
+    spec = {
+        "params": params_of(step, config),
+        "inputs": _strings(inputs_of(step, config)),
+        "outputs": _strings(step.output),
+    }
     return json.dumps(spec, sort_keys=True)
 
 
-NOTEBOOK_SHELL = ("python -m mems_accel.pipeline.notebook {input.notebook} --spec {params.spec:q}"
-                  " --ipynb {output.ipynb} --html {output.html} 2> >(tee {log} >&2)")
+NOTEBOOK_SHELL = (
+    "python -m mems_accel.pipeline.notebook {input.notebook} --spec {params.spec:q}"
+    " --ipynb {output.ipynb} --html {output.html} 2> >(tee {log} >&2)"
+)
 
 
 _BUILD_LOCK = []  # holds the open lock file for the life of the build
@@ -99,5 +111,7 @@ onstart:
     try:
         fcntl.flock(handle, fcntl.LOCK_EX | fcntl.LOCK_NB)
     except BlockingIOError:
-        raise WorkflowError(f"another build is running in {Path.cwd()} (it holds {lock_path})") from None
+        raise WorkflowError(
+            f"another build is running in {Path.cwd()} (it holds {lock_path})"
+        ) from None
     _BUILD_LOCK.append(handle)

@@ -11,13 +11,19 @@ for _name, _step in STEPS.items():
         input:
             **nb_input(_name),
         output:
-            **{role: report(path, caption=caption_file(path), category=_name) if role in _step.figures() else path
-               for role, path in nb_output(_name).items()},
-        params:
-            spec=nb_spec(_name),
+            **{
+                role: (
+                    report(path, caption=caption_file(path), category=_name)
+                    if role in _step.figures()
+                    else path
+                )
+                for role, path in nb_output(_name).items()
+            },
         log:
             f"logs/notebooks/{_name}.log",
         benchmark:
             f"benchmarks/{_name}.tsv"
+        params:
+            spec=nb_spec(_name),
         shell:
             NOTEBOOK_SHELL

@@ -10,13 +10,20 @@ rule report:
         bibliography=source(paths.REFERENCES),
         csl=source(paths.CSL),
         code=code(paths.PACKAGE / "pipeline" / "report.py"),
-        results=[v for name in STEPS for v in nb_output(name).values()
-                 if v.endswith((".json", ".png", ".csv", ".gif"))],
+        results=[
+            v
+            for name in STEPS
+            for v in nb_output(name).values()
+            if v.endswith((".json", ".png", ".csv", ".gif"))
+        ],
     output:
         pdf=str(paths.REPORT_PDF),
         html=str(paths.REPORT_HTML),
-        captions=[str(paths.RESULTS / "report" / "captions" / f"{Path(f).stem}.rst")
-                  for step in STEPS.values() for f in step.figures().values()],
+        captions=[
+            str(paths.RESULTS / "report" / "captions" / f"{Path(f).stem}.rst")
+            for step in STEPS.values()
+            for f in step.figures().values()
+        ],
     log:
         "logs/report.log",
     benchmark:
@@ -31,10 +38,16 @@ rule rulegraph:
     # The workflow's own dependency graph, as Graphviz text (drawn by a notebook, no Graphviz).
     input:
         snakefile=source("Snakefile"),
-        rules=[source(f"rules/{name}") for name in sorted(os.listdir(CHECKOUT / "rules"))
-               if name.endswith(".smk")],
-        code=code("Snakefile", *[f"rules/{n}" for n in sorted(os.listdir(CHECKOUT / "rules"))
-                                 if n.endswith(".smk")], paths.PACKAGE / "figures" / "dag.py"),
+        rules=[
+            source(f"rules/{name}")
+            for name in sorted(os.listdir(CHECKOUT / "rules"))
+            if name.endswith(".smk")
+        ],
+        code=code(
+            "Snakefile",
+            *[f"rules/{n}" for n in sorted(os.listdir(CHECKOUT / "rules")) if n.endswith(".smk")],
+            paths.PACKAGE / "figures" / "dag.py",
+        ),
     output:
         str(paths.RESULTS / "workflow" / "rulegraph.dot"),
     log:

@@ -14,8 +14,6 @@ rule sweep_point:
         code=code(paths.PACKAGE / "pipeline" / "sweep_point.py"),
     output:
         str(paths.sweep_point("{k}", "{c}", "{F}")),
-    params:
-        spec=json.dumps(config["sweep"], sort_keys=True),
     log:
         "logs/sweep/k{k}_c{c}_F{F}.log",
     benchmark:
@@ -24,6 +22,8 @@ rule sweep_point:
         "sweep"
     resources:
         runtime=10,
+    params:
+        spec=json.dumps(config["sweep"], sort_keys=True),
     shell:
         "python -m mems_accel.pipeline.sweep_point --k {wildcards.k} --c {wildcards.c}"
         " --F {wildcards.F} --spec {params.spec:q} --numeric {input.numeric} --out {output}"

@@ -114,7 +114,8 @@ def test_dissipation_is_quadratic_in_length_rates():
 def test_square_inertia_by_integration():
     # Homogeneous square of side a about its centre: m a²/6; half-diagonal d means a = √2 d.
     inertia = claims_dual_axis.square_inertia(claims_dual_axis.d)
-    assert sm.simplify(inertia - claims_dual_axis.m * (sm.sqrt(2) * claims_dual_axis.d) ** 2 / 6) == 0
+    side = sm.sqrt(2) * claims_dual_axis.d
+    assert sm.simplify(inertia - claims_dual_axis.m * side**2 / 6) == 0
     # ... and it is the inertia the derivation uses.
     same_symbols = {claims_dual_axis.m: da.m, claims_dual_axis.d: da.d}
     assert sm.simplify(inertia.subs(same_symbols) - da.INERTIA) == 0

@@ -148,8 +148,10 @@ def test_transfer_function_matches_amplitude_phase_and_limits(omega0, lam):
 def test_group_delay_is_minus_the_derivative_of_the_phase(omega0, lam):
     g = np.geomspace(1e-2 * omega0, 1e2 * omega0, 301)
     h = 1e-6 * g  # central difference, error O(h²) relative
+
     def unwrapped(x):
         return np.unwrap(np.angle(single_axis.transfer_function(omega0, lam, x)))
+
     numeric = -(unwrapped(g + h) - unwrapped(g - h)) / (2 * h)
     tau = single_axis.group_delay(omega0, lam, g)
     assert np.allclose(tau, numeric, rtol=1e-6, atol=0)

@@ -135,7 +135,8 @@ def comparison_table(omega0, lam, E):
     rows = []
     for w, lam_, e in product(omega0, lam, E):
         exact, side = linearity.gamma_max_exact(w, lam_, e, return_side=True)
-        series, small = linearity.gamma_max_series(w, lam_, e), linearity.gamma_max_small_damping(w, e)
+        series = linearity.gamma_max_series(w, lam_, e)
+        small = linearity.gamma_max_small_damping(w, e)
         rows.append({
             "omega0": float(w), "lam": float(lam_), "E": float(e), "zeta": lam_ / w,
             "gamma_max_exact": exact,

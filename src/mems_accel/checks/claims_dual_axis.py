@@ -64,10 +64,10 @@ def square_inertia(half_diagonal):
 
 def inertia():
     """Source eq. (20) has (m/3)d³; the integral over the square gives m d²/3, as in eq. (12)."""
-    I = square_inertia(d)
+    I_zz = square_inertia(d)
     return {
-        "I": checked(over(mul(m, sq(d)), 3), I, inline),
-        "passed": bool(sm.simplify(I - m * d**2 / 3) == 0),
+        "I": checked(over(mul(m, sq(d)), 3), I_zz, inline),
+        "passed": bool(sm.simplify(I_zz - m * d**2 / 3) == 0),
     }
 
 

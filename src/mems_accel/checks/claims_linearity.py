@@ -55,7 +55,7 @@ def zeta_opt(tol):
     return float(np.sqrt((1 - np.sqrt(1 - 1 / (1 + tol) ** 2)) / 2))
 
 
-def percentage(zeta=0.0, gamma_over_omega0=1 / np.sqrt(21)):
+def percentage(zeta=0.0, gamma_over_omega0=1 / 21**0.5):
     """Left side of source eq. (42) at one point: a fraction (here 1/20), not a percentage."""
     x = gamma_over_omega0**2
     value = abs(1 / np.sqrt((1 - x) ** 2 + 4 * zeta**2 * x) - 1)

@@ -157,7 +157,8 @@ def _math(latex):
     """Inline math for a pipe-table cell, one span per member of a chain of equalities.
 
     Separate spans let a narrow column break a long chain between its members and terms
-    (MathML in a browser never breaks inside one), and a bare "|" would end the cell, so it becomes \\vert.
+    (MathML in a browser never breaks inside one), and a bare "|" would end the cell, so it
+    becomes \\vert.
     """
     latex = latex.replace(r"\|", r"\Vert ").replace("|", r"\vert ").strip()
     pieces = _relations(latex) if len(latex) > _SHORT else [latex]

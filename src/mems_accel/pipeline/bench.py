@@ -68,7 +68,8 @@ def notebook_overhead(runs):
         sys.executable,
         "-c",
         "from mems_accel.pipeline.notebook import execute; "
-        f"execute({str(source)!r}, {{}}, {{}}, {{}}, {str(tmp / 'e.ipynb')!r}, {str(tmp / 'e.html')!r})",
+        f"execute({str(source)!r}, {{}}, {{}}, {{}}, "
+        f"{str(tmp / 'e.ipynb')!r}, {str(tmp / 'e.html')!r})",
     ]
     script = [sys.executable, str(source)]
     pairs = [(_wall(runner, tmp), _wall(script, tmp)) for _ in range(runs)]
@@ -144,7 +145,8 @@ def table(cold, noop, rules, runner, script, per_call, solves, errors):
         "| dual axis, revolving, γ = 1 | generated (SymPy) | hand-written NumPy | ratio |",
         "|---|---:|---:|---:|",
         f"| right-hand side, one call [µs] | {1e6 * g:.1f} | {1e6 * n:.1f} | {g / n:.2f} |",
-        f"| solve t ∈ [0, 20], rtol 1e-8 [s] | {_med(solves['generated']):.3f} | {_med(solves['numpy']):.3f} "
+        f"| solve t ∈ [0, 20], rtol 1e-8 [s] | {_med(solves['generated']):.3f} "
+        f"| {_med(solves['numpy']):.3f} "
         f"| {_med(solves['generated']) / _med(solves['numpy']):.2f} |",
         f"| max error against rtol 1e-13 | {errors['generated']:.1e} | {errors['numpy']:.1e} | |",
     ]
