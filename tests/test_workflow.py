@@ -196,35 +196,24 @@ def _downstream(rules, dot):
     return found
 
 
-@pytest.mark.slow
-def test_editing_each_package_file_reruns_exactly_the_steps_that_import_it(tiny_build, tmp_path):
-    """Each file of the package, edited in turn, reruns the steps that import it and what uses
-    their results, nothing else."""
-    checkout = manifest.project_copy(tmp_path / "checkout", ROOT)
-    build = tmp_path / "build"
-    shutil.copytree(tiny_build.root, build, symlinks=True)
+def _edit_each(modules, base, tiny):
+    """Edit each of `modules` in turn in a copy of the checkout; the rules wrongly scheduled."""
+    checkout = manifest.project_copy(base / "checkout", ROOT)
+    build = base / "build"
+    shutil.copytree(tiny, build, symlinks=True)
     snakemake = ForkedSnakemake(build)
     # mtime only: the copy's source paths differ from those the tiny build recorded.
-    args = [
-        "-s",
-        str(checkout / "Snakefile"),
-        "--configfile",
-        str(TINY),
-        "--cores",
-        "1",
-        "--rerun-triggers",
-        "mtime",
-    ]
+    args = ["-s", str(checkout / "Snakefile"), "--configfile", str(TINY), "--cores", "1",
+            "--rerun-triggers", "mtime"]  # fmt: skip
     assert snakemake("--touch", *args)[0] == 0
     code, dot = snakemake("--rulegraph", *args)
     dot = dot[dot.index("digraph") :]
     wrong = {}
-    for module in _package_files():
+    for module in modules:
         copy = checkout / module.relative_to(ROOT)
         original, stat = copy.read_bytes(), copy.stat()
-        copy.write_bytes(
-            original + (b"\n/* edited */\n" if copy.suffix == ".css" else b"\n# edited\n")
-        )
+        edit = b"\n/* edited */\n" if copy.suffix == ".css" else b"\n# edited\n"
+        copy.write_bytes(original + edit)
         try:
             code, out = snakemake("--dry-run", *args)
         finally:  # as it was, mtime included, so it does not count as edited next time
@@ -234,4 +223,19 @@ def test_editing_each_package_file_reruns_exactly_the_steps_that_import_it(tiny_
         want = _downstream(_expected_steps(module), dot)
         if (got := scheduled(out) - {"all"}) != want - {"all"}:
             wrong[module.relative_to(ROOT).as_posix()] = {"want": sorted(want), "got": sorted(got)}
+    return wrong
+
+
+@pytest.mark.slow
+def test_editing_each_package_file_reruns_exactly_the_steps_that_import_it(tiny_build, tmp_path):
+    """Each file of the package, edited in turn, reruns the steps that import it and what uses
+    their results, nothing else.  Two copies share the files, one per core."""
+    from concurrent.futures import ThreadPoolExecutor
+
+    files = _package_files()
+    halves = [files[0::2], files[1::2]]
+    with ThreadPoolExecutor(2) as pool:
+        results = pool.map(lambda i: _edit_each(halves[i], tmp_path / f"copy{i}", tiny_build.root),
+                           range(2))  # fmt: skip
+        wrong = {k: v for result in results for k, v in result.items()}
     assert not wrong, wrong
