@@ -209,6 +209,7 @@ class _Background(threading.Thread):
             self.error = err
 
 
+@pytest.hookimpl(trylast=True)  # after `-m` and `-k` have deselected what will not run
 def pytest_collection_modifyitems(session, config, items):
     """Run the tests that need no shared build first, and start the builds that are needed."""
 

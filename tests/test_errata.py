@@ -43,6 +43,7 @@ def _entries():
 # --- the records ---------------------------------------------------------------------------
 
 
+@pytest.mark.slow
 def test_records_are_well_formed_and_every_check_passes(collected):
     records, remarks = collected
     assert len(records) >= 30 and remarks
@@ -58,6 +59,7 @@ def test_records_are_well_formed_and_every_check_passes(collected):
         assert e.passed is True, e.id
 
 
+@pytest.mark.slow
 def test_no_duplicates(collected):
     records, remarks = collected
     ids = [e.id for e in records + remarks]
@@ -69,12 +71,14 @@ def test_no_duplicates(collected):
     assert sum("reduces the optimal operating range" in e.quote for e in records) == 1
 
 
+@pytest.mark.slow
 def test_counts_by_class(collected):
     records, _ = collected
     n = errata.counts(records)
     assert sum(n.values()) == len(records) and all(n.values())
 
 
+@pytest.mark.slow
 def test_the_missed_errata_are_there(collected):
     ids = {e.id for e in collected[0]}
     assert {
@@ -90,6 +94,7 @@ def test_the_missed_errata_are_there(collected):
     } <= ids
 
 
+@pytest.mark.slow
 def test_possible_conversion_artefacts_are_hedged(collected):
     by_id = {e.id: e for e in collected[0]}
     for key in ("vertex-twice", "repeated-fragment"):
@@ -157,12 +162,14 @@ def test_the_guard_catches_known_bad_cells():
     assert not _leaks("h\nh\n| $\\lambda^2 \\le \\omega_0^2$ and $x_1$ |")
 
 
+@pytest.mark.slow
 def test_tables_are_typeset_math_only(collected):
     records, remarks = collected
     assert _leaks(errata.table(records)) == []
     assert _leaks(errata.remarks_table(remarks)) == []
 
 
+@pytest.mark.slow
 def test_tables_convert_without_a_warning_and_have_one_row_each(collected):
     records, remarks = collected
     for rows, text in ((records, errata.table(records)), (remarks, errata.remarks_table(remarks))):
@@ -176,6 +183,7 @@ def _widths(markdown):
     return [len(c.strip(": ")) for c in markdown.splitlines()[1].strip("|").split("|")]
 
 
+@pytest.mark.slow
 def test_tables_are_left_aligned_with_a_narrow_class_column(collected):
     records, remarks = collected
     for text in (errata.table(records), errata.remarks_table(remarks)):
@@ -187,6 +195,7 @@ def test_tables_are_left_aligned_with_a_narrow_class_column(collected):
     assert widths[3] == min(widths) and widths[4] == max(widths)  # class narrow, check widest
 
 
+@pytest.mark.slow
 def test_no_built_up_fraction_in_a_cell(collected):
     # An inline fraction in a cell shrinks and crowds the lines above and below it.
     records, remarks = collected

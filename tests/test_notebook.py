@@ -37,6 +37,7 @@ def in_tmp(tmp_path, monkeypatch):
     monkeypatch.chdir(tmp_path)
 
 
+@pytest.mark.slow
 def test_injected_parameters_override_the_defaults(tmp_path):
     source = tmp_path / "good.py"
     source.write_text(GOOD)
@@ -51,6 +52,7 @@ def test_injected_parameters_override_the_defaults(tmp_path):
     assert '<script src="http' not in html and "A tiny notebook" in html
 
 
+@pytest.mark.slow
 def test_failing_cell_is_named_and_nothing_is_written(tmp_path):
     source = tmp_path / "bad.py"
     source.write_text(BAD)
@@ -69,6 +71,7 @@ def test_notebook_without_parameters_cell_is_refused(tmp_path):
         notebook.execute(source, {}, {}, {}, tmp_path / "p.ipynb", tmp_path / "p.html")
 
 
+@pytest.mark.slow
 def test_a_declared_input_that_is_never_opened_fails_the_step(tmp_path):
     source = tmp_path / "good.py"
     source.write_text(GOOD)
@@ -135,6 +138,7 @@ def test_a_hand_run_writes_into_scratch_not_into_the_build(tmp_path, monkeypatch
     assert "scratch/" in (ROOT / ".gitignore").read_text().split()
 
 
+@pytest.mark.slow
 def test_a_notebook_runs_as_a_plain_script_by_hand(tmp_path):
     copy = manifest.project_copy(tmp_path / "project", ROOT)
     proc = run(

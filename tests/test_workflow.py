@@ -18,6 +18,7 @@ from mems_accel.pipeline.steps import STEPS
 NOTEBOOK_RUNNER = ROOT / paths.PACKAGE / "pipeline" / "notebook.py"
 
 
+@pytest.mark.slow
 def test_lint_finds_nothing_but_the_missing_conda_environments():
     """The one lint left is by design: the project installs with pip, not conda."""
     proc = run([*SNAKEMAKE, "--lint"])
@@ -26,6 +27,7 @@ def test_lint_finds_nothing_but_the_missing_conda_environments():
     assert found <= {"* Specify a conda environment or container for each rule.:"}, found
 
 
+@pytest.mark.slow
 def test_dag_is_rendered_without_graphviz():
     proc = run([*SNAKEMAKE, "--dag", "--cores", "1"])
     assert proc.returncode == 0 and "digraph" in proc.stdout
