@@ -16,14 +16,13 @@ workflow = False  # the workflow's injected cell sets True
 params, inputs, outputs = defaults("dual_axis_simulation")
 
 # %%
-import csv
 
 import numpy as np
 
 from mems_accel import dual_axis
 from mems_accel.figures import plotting, style
 from mems_accel.pipeline import codegen
-from mems_accel.pipeline.results import fixed, sci, write_json
+from mems_accel.pipeline.results import fixed, sci, write_csv, write_json
 
 codegen.load_dual_axis(inputs["numeric"], required=workflow)  # the derivation step's code
 
@@ -127,11 +126,19 @@ style.savefig(fig, outputs["dual_axis_damped"])
 # %%
 runs = [("stationary", None, r) for r in released] + [("revolving", rv["gamma"], revolving)]
 runs += [("revolving_spinning", g, r) for g, r in spinning.items()]
-with open(outputs["runs"], "w", newline="") as fh:
-    writer = csv.writer(fh)
-    writer.writerow(["motion", "gamma", "max_abs_q1", "max_abs_q2", "max_abs_q3", "breakdown_time"])
-    for motion, gamma, r in runs:
-        writer.writerow([motion, gamma, *np.max(np.abs(r.q), axis=1), r.breakdown_time])
+peaks = ("max_abs_q1", "max_abs_q2", "max_abs_q3")
+write_csv(
+    outputs["runs"],
+    [
+        {
+            "motion": motion,
+            "gamma": gamma,
+            **dict(zip(peaks, np.max(np.abs(r.q), axis=1))),
+            "breakdown_time": r.breakdown_time,
+        }
+        for motion, gamma, r in runs
+    ],
+)
 
 c_max = max(dm["c"])
 final = dual_axis.energy(damped[c_max])

@@ -18,7 +18,6 @@ workflow = False  # the workflow's injected cell sets True
 params, inputs, outputs = defaults("linearity")
 
 # %%
-import csv
 
 import numpy as np
 from matplotlib.lines import Line2D
@@ -27,7 +26,7 @@ from mems_accel import linearity
 from mems_accel.derivation import linearity as lin
 from mems_accel.derivation import presentation
 from mems_accel.figures import plotting, style
-from mems_accel.pipeline.results import fixed, sci, write_json
+from mems_accel.pipeline.results import fixed, sci, write_csv, write_json
 from mems_accel.pipeline.tables import Column, decimals, markdown_table, percent, significant, text
 
 sa, p = params["single_axis"], params["linearity"]
@@ -77,11 +76,8 @@ print(
 # %%
 rows = linearity.comparison_table(source_omega0, source_lam, p["E"])
 wide = linearity.comparison_table(p["omega0_wide"], p["lam_wide"], p["E"])
-with open(outputs["comparison"], "w", newline="") as fh:
-    writer = csv.DictWriter(fh, fieldnames=list(rows[0]))
-    writer.writeheader()
-    # One row per (ω₀, λ, E): the two grids may share cases.
-    writer.writerows({(r["omega0"], r["lam"], r["E"]): r for r in rows + wide}.values())
+# One row per (ω₀, λ, E): the two grids may share cases.
+write_csv(outputs["comparison"], {(r["omega0"], r["lam"], r["E"]): r for r in rows + wide}.values())
 
 
 source_columns = [

@@ -16,13 +16,12 @@ workflow = False  # the workflow's injected cell sets True
 params, inputs, outputs = defaults("single_axis_sinusoidal")
 
 # %%
-import csv
 
 import numpy as np
 
 from mems_accel import forcing, single_axis
 from mems_accel.figures import plotting, style
-from mems_accel.pipeline.results import sci, write_json
+from mems_accel.pipeline.results import sci, write_csv, write_json
 
 p = params["single_axis"]
 omega0s = [float(np.sqrt(k / p["m"])) for k in p["k"]]  # ω₀ = √(k/m) [rad/s]
@@ -71,10 +70,7 @@ max_error = max(max(r["error_q"], r["error_qdot"]) for r in rows)
 print(f"{len(rows)} cases, largest |analytic - numerical| = {max_error:.2e}")
 assert max_error <= p["error_target"], f"analytic and numerical solutions differ by {max_error:.2e}"
 
-with open(outputs["errors"], "w", newline="") as fh:
-    writer = csv.DictWriter(fh, fieldnames=list(rows[0]))
-    writer.writeheader()
-    writer.writerows(rows)
+write_csv(outputs["errors"], rows)
 
 # %% [markdown]
 # ## Phase portraits (source figure 6)

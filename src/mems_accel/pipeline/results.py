@@ -26,6 +26,19 @@ def write_json(path, data):
     return atomic_write(path, json.dumps(data, indent=1, sort_keys=True, ensure_ascii=False) + "\n")
 
 
+def write_csv(path, rows):
+    """Write `rows` (dicts with the same keys, in order) as CSV to `path` atomically."""
+    import csv
+    import io
+
+    rows = list(rows)
+    buffer = io.StringIO(newline="")
+    writer = csv.DictWriter(buffer, fieldnames=list(rows[0]), lineterminator="\n")
+    writer.writeheader()
+    writer.writerows(rows)
+    return atomic_write(path, buffer.getvalue())
+
+
 def read_json(path):
     return json.loads(Path(path).read_text())
 

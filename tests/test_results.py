@@ -1,0 +1,26 @@
+"""Results files: written whole or not at all, and read back as written."""
+
+import csv
+
+from mems_accel.pipeline import results
+
+
+def test_csv_is_written_atomically_and_reads_back(tmp_path, monkeypatch):
+    path = tmp_path / "out" / "rows.csv"
+    rows = [{"omega0": 1.0, "lam": 0.5}, {"omega0": 10.0, "lam": 5.0}]
+    results.write_csv(path, rows)
+    with open(path, newline="") as fh:
+        back = list(csv.DictReader(fh))
+    assert back == [{"omega0": "1.0", "lam": "0.5"}, {"omega0": "10.0", "lam": "5.0"}]
+    assert not list(path.parent.glob(".*.tmp"))  # no temporary file left beside it
+
+    def killed(src, dst):  # the rename never happens: the old file must survive whole
+        raise KeyboardInterrupt
+
+    monkeypatch.setattr(results.os, "replace", killed)
+    try:
+        results.write_csv(path, [{"omega0": 2.0, "lam": 0.1}])
+    except KeyboardInterrupt:
+        pass
+    with open(path, newline="") as fh:
+        assert len(list(csv.DictReader(fh))) == 2
