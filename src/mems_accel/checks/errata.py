@@ -14,8 +14,10 @@ from pathlib import Path
 
 import yaml
 
-# Imported by name (not looked up at run time) so that the workflow sees the dependency.
 from mems_accel.checks import claims_dual_axis, claims_linearity, claims_single_axis
+
+# Imported by name (not looked up at run time) so that the workflow sees the dependency.
+from mems_accel.pipeline.tables import Column, markdown_table, text
 
 MODULES = {
     m.__name__.rsplit(".", 1)[-1]: m
@@ -184,29 +186,27 @@ def _prints(e):
     return _math(e.prints) if e.math else f"“{markdown(e.prints)}”"
 
 
+# Prose columns left-aligned; relative widths give a narrow class column, the widest check.
+_WHERE, _PRINTS = (
+    Column("where", "", text, "left", 11),
+    Column("the source prints", "", text, "left", 24),
+)
+_CHECK = Column("check", "", text, "left", 28)
+ERRATA_COLUMNS = (_WHERE, _PRINTS, Column("correction", "", text, "left", 23),
+                  Column("class", "", text, "left", 10), _CHECK)  # fmt: skip
+REMARKS_COLUMNS = (Column("where", "", text, "left", 14), _PRINTS,
+                   Column("remark", "", text, "left", 32), _CHECK)  # fmt: skip
+
+
 def table(errata):
-    """The errata as a Markdown pipe table: prose columns left-aligned (the colons), relative
-    widths set by the dashes (a narrow class column, the widest for the check)."""
-    head = (
-        "| where | the source prints | correction | class | check |\n"
-        f"|{'-' * 11}|{'-' * 24}|{'-' * 23}|{'-' * 10}|{'-' * 28}|"
-    ).replace("|-", "|:-")
-    rows = [
-        f"| {markdown(e.where)} | {_prints(e)} | {markdown(e.correction)} | {e.category} "
-        f"| {markdown(e.check)} |"
-        for e in errata
-    ]
-    return "\n".join([head, *rows])
+    """The errata as a Markdown pipe table (the project's one table builder)."""
+    rows = [(markdown(e.where), _prints(e), markdown(e.correction), e.category, markdown(e.check))
+            for e in errata]  # fmt: skip
+    return markdown_table(ERRATA_COLUMNS, rows)
 
 
 def remarks_table(remarks):
     """The remarks (not errors) as a Markdown pipe table, aligned and sized as :func:`table`."""
-    head = (
-        "| where | the source prints | remark | check |\n"
-        f"|{'-' * 14}|{'-' * 24}|{'-' * 32}|{'-' * 28}|"
-    ).replace("|-", "|:-")
-    rows = [
-        f"| {markdown(e.where)} | {_prints(e)} | {markdown(e.correction)} | {markdown(e.check)} |"
-        for e in remarks
-    ]
-    return "\n".join([head, *rows])
+    rows = [(markdown(e.where), _prints(e), markdown(e.correction), markdown(e.check))
+            for e in remarks]  # fmt: skip
+    return markdown_table(REMARKS_COLUMNS, rows)
