@@ -23,7 +23,7 @@ from mems_accel.derivation import linearity as lin
 from mems_accel.derivation import presentation
 from mems_accel.figures import style
 from mems_accel.pipeline.results import fixed, write_json
-from mems_accel.pipeline.tables import Column, markdown_table, text
+from mems_accel.pipeline.tables import Column, decimals, markdown_table, significant, text
 
 p = params["frequency_response"]
 x = np.geomspace(p["x_min"], p["x_max"], p["n_x"])  # γ/ω₀; ω₀ = 1 rad/s without loss
@@ -115,20 +115,23 @@ equations = {
 for eq in equations.values():
     print(eq)
 
+
 # %%
-rows = []
-for zeta in p["zeta"]:
+def plus_3db(zeta):
+    """γ/ω₀ of the first +3 dB point, or None where the gain never rises that far."""
     x3 = single_axis.gain_crossing(zeta)
-    peak = linearity.peak_ratio(zeta)
-    rows.append(
-        f"| {zeta:g} | {1 / (2 * zeta):.3g} | {20 * np.log10(peak):.2f} "
-        f"| {'n/a' if np.isnan(x3) else f'{x3:.3f}'} "
-        f"| {2 * zeta:.3g} | {single_axis.settling_time(1.0, zeta, tol):.3g} |"
-    )
-table = (
-    "| $\\zeta$ | $Q$ | peak gain [dB] | +3 dB at $\\gamma/\\omega_0$ | $\\omega_0\\tau(0)$ "
-    "| $\\omega_0 t_s$ |\n|---:|---:|---:|---:|---:|---:|\n" + "\n".join(rows)
-)
+    return None if np.isnan(x3) else x3
+
+
+table = markdown_table(
+    [Column("$\\zeta$", "", text), Column("$Q$", "", significant(3)),
+     Column("peak gain", "dB", decimals(2)),
+     Column("+3 dB at $\\gamma/\\omega_0$", "", decimals(3)),
+     Column("$\\omega_0\\tau(0)$", "", significant(3)),
+     Column("$\\omega_0 t_s$", "", significant(3))],
+    [(f"{z:g}", 1 / (2 * z), 20 * np.log10(linearity.peak_ratio(z)), plus_3db(z), 2 * z,
+      single_axis.settling_time(1.0, z, tol)) for z in p["zeta"]],
+)  # fmt: skip
 print(table)
 write_json(outputs["equations"], equations)
 nomenclature = markdown_table(

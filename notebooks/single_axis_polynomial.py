@@ -22,6 +22,7 @@ from mems_accel import fidelity, forcing, single_axis
 from mems_accel.derivation.single_axis import t as t_sym
 from mems_accel.figures import plotting, style
 from mems_accel.pipeline.results import sci, write_json
+from mems_accel.pipeline.tables import Column, decimals, markdown_table, significant, text
 
 p = params["single_axis"]
 omega0s = [float(np.sqrt(k / p["m"])) for k in p["k"]]  # ω₀ = √(k/m) [rad/s]
@@ -154,20 +155,17 @@ fig.tight_layout()
 style.savefig(fig, outputs["polynomial_fidelity"])
 
 # %%
-fid_rows = "\n".join(
-    f"| {z:g} | {w:.3g} | {lam:.3g} |" for z, w, lam in ((z, w, z * w) for z, w in needed.items())
-)
-fid_table = (
-    f"| $\\zeta$ | $\\omega_0$ for {100 * p['fidelity_target']:g} % [rad/s] "
-    "| $\\lambda$ [1/s] |\n|---:|---:|---:|\n" + fid_rows
-)
-dev_rows = "\n".join(
-    f"| {w:g} | {lam:g} | {lam / w:.3g} | {100 * e:.1f} % |" for (w, lam), e in peak_errors.items()
-)
-dev_table = (
-    "| $\\omega_0$ [rad/s] | $\\lambda$ [1/s] | $\\zeta$ | peak error |\n"
-    "|---:|---:|---:|---:|\n" + dev_rows
-)
+fid_table = markdown_table(
+    [Column("$\\zeta$", "", text),
+     Column(f"$\\omega_0$ for {100 * p['fidelity_target']:g} %", "rad/s", significant(3)),
+     Column("$\\lambda$", "1/s", significant(3))],
+    [(f"{z:g}", w, z * w) for z, w in needed.items()],
+)  # fmt: skip
+dev_table = markdown_table(
+    [Column("$\\omega_0$", "rad/s", text), Column("$\\lambda$", "1/s", text),
+     Column("$\\zeta$", "", significant(3)), Column("peak error", "%", decimals(1))],
+    [(f"{w:g}", f"{lam:g}", lam / w, 100 * e) for (w, lam), e in peak_errors.items()],
+)  # fmt: skip
 print(dev_table + "\n\n" + fid_table)
 write_json(outputs["tables"], {"fidelity_devices": dev_table, "fidelity_omega0": fid_table})
 write_json(
