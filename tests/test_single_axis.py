@@ -8,16 +8,26 @@ from mems_accel import forcing, single_axis
 
 T = np.linspace(0.0, 6 * np.pi, 2001)
 CASES = [(1.0, 0.5, 2.0), (1.0, 2.5, 0.5), (5.0, 5.0, 10.0), (10.0, 0.5, 10.025), (10.0, 5.0, 5.0)]
+RTOL, ATOL = 1e-11, 1e-12  # passed to the integrator by the tests below [1, m or m/s]
+
+
+def _integration_bound(x):
+    """Admitted global error of an integrated series `x` [its units], from RTOL and ATOL.
+
+    The tolerances bound the error of each step; over the few periods integrated here the
+    accumulated error stays within about 5 (rtol·max|x| + atol) for rtol from 1e-7 to 1e-11.
+    A factor of 9 leaves room for that while the test still tightens with the tolerances.
+    """
+    return 9 * (RTOL * np.max(np.abs(x)) + ATOL)
 
 
 @pytest.mark.parametrize("omega0,lam,gamma", CASES)
 def test_analytic_and_numerical_solutions_agree(omega0, lam, gamma):
     q, qd = single_axis.response(omega0=omega0, lam=lam, gamma=gamma, t=T)
-    qn, qdn = single_axis.simulate(
-        omega0=omega0, lam=lam, forcing=forcing.sinusoidal(F=1.0, gamma=gamma), t=T
-    )
-    assert np.max(np.abs(q - qn)) < 1e-8
-    assert np.max(np.abs(qd - qdn)) < 1e-8
+    drive = forcing.sinusoidal(F=1.0, gamma=gamma)
+    qn, qdn = single_axis.simulate(omega0, lam, drive, T, rtol=RTOL, atol=ATOL)
+    assert np.max(np.abs(q - qn)) <= _integration_bound(q)
+    assert np.max(np.abs(qd - qdn)) <= _integration_bound(qd)
 
 
 @pytest.mark.parametrize("omega0,lam", [(2.0, 0.3), (2.0, 2.0), (2.0, 3.5)])
@@ -111,10 +121,13 @@ def test_cases_integrated_together_match_the_analytic_solutions():
         lam=[c[1] for c in cases],
         t=T,
         forcing=[forcing.sinusoidal(F=1.0, gamma=c[2]) for c in cases],
+        rtol=RTOL,
+        atol=ATOL,
     )
     for (w, lam, g), (qn, qdn) in zip(cases, runs):
         q, qd = single_axis.response(omega0=w, lam=lam, gamma=g, t=T)
-        assert max(np.max(np.abs(q - qn)), np.max(np.abs(qd - qdn))) < 1e-8
+        assert np.max(np.abs(q - qn)) <= _integration_bound(q)
+        assert np.max(np.abs(qd - qdn)) <= _integration_bound(qd)
 
 
 def test_cases_of_different_lengths_are_refused():
@@ -190,6 +203,8 @@ def test_gain_crossing_closed_forms():
 
 # --- settling time ------------------------------------------------------------------------
 
+SETTLE_RTOL = 1e-12  # relative tolerance of the independent solve below [1]
+
 
 def _settling_by_integration(omega0, lam, tol):
     """Independent t_s: dense solve_ivp of q̈ + 2λq̇ + ω₀²q = −1 and a fine sample scan."""
@@ -202,8 +217,8 @@ def _settling_by_integration(omega0, lam, tol):
         (0, t_end),
         [0.0, 0.0],
         method="DOP853",
-        rtol=1e-12,
-        atol=1e-14 / omega0**2,
+        rtol=SETTLE_RTOL,
+        atol=1e-2 * SETTLE_RTOL / omega0**2,
         dense_output=True,
     )
     t = np.linspace(0, t_end, 400001)
@@ -217,7 +232,9 @@ def _settling_by_integration(omega0, lam, tol):
 def test_settling_time_against_integration(omega0, lam):
     ts = single_axis.settling_time(omega0, lam, tol=0.02)
     numeric, dt = _settling_by_integration(omega0, lam, 0.02)
-    assert numeric <= ts <= numeric + dt + 1e-9 * ts
+    # Beyond the sampling step, the reference solve's error (~rtol of the state) may move the
+    # last exit from the band; 1000·rtol·t_s admits that shift where the exit is grazing.
+    assert numeric <= ts <= numeric + dt + 1e3 * SETTLE_RTOL * ts
 
 
 def test_settling_time_light_damping_asymptote():
@@ -263,13 +280,20 @@ def test_fastest_settling_where_the_first_overshoot_touches_the_band(tol):
 
 
 def test_reading_matches_the_integrator():
+    import sympy as sm
+
     from mems_accel import fidelity
+    from mems_accel.derivation.single_axis import t as t_sym
 
     f2, t = forcing.polynomial(A=1.0), np.linspace(0.0, 10.0, 20001)
+    snap = sm.lambdify(t_sym, f2.expr.diff(t_sym, 4), "numpy")(t)
+    # The reading's own error is the linear interpolation of f̈, O(Δt² max|f⁗|) (at most 0.2
+    # of it in these cases); the integrator adds its share of the reference −ω₀²q.
+    interpolation = (t[1] - t[0]) ** 2 * np.max(np.abs(snap))
     for omega0, lam in [(1.0, 0.5), (10.0, 0.5), (3.0, 9.0), (3.0, 3.0)]:
-        q, _ = single_axis.simulate(omega0, lam, f2, t)
+        q, _ = single_axis.simulate(omega0, lam, f2, t, rtol=RTOL, atol=ATOL)
         diff = np.max(np.abs(fidelity.reading(omega0, lam, f2, t) + omega0**2 * q))
-        assert diff <= 1e-5 * np.max(np.abs(f2.fddot(t)))  # input interpolation, O(Δt²)
+        assert diff <= interpolation + omega0**2 * _integration_bound(q)
 
 
 def test_reading_error_vanishes_quasi_statically():
