@@ -13,6 +13,7 @@ from mems_accel.derivation import dual_axis as da
 SOURCE_DEVICE = dict(k=10.0, m=1.0, h=1.0, d=0.3)  # source report §2.3.1 [N/m, kg, m, m]
 T8 = np.linspace(0.0, 8.0, 801)  # figure 9 span [s]
 T20 = np.linspace(0.0, 20.0, 2001)  # figures 10–12 span [s]
+RTOL, ATOL = 1e-10, 1e-12  # passed to the integrator by the tests below [1, m, rad, per s]
 
 
 def _state_diff(a, b):
@@ -40,8 +41,9 @@ def test_natural_frequencies_unequal_springs():
 
 def test_source_frequency_is_sqrt20_rad_per_s_not_sqrt10_hz():
     omega = dual_axis.natural_frequencies(**SOURCE_DEVICE)
+    # Hand: ω² = 2k/m = 20 [rad²/s²], i.e. f = √20/(2π) ≈ 0.712 Hz, not the source's √10 Hz.
     assert omega[1] == pytest.approx(math.sqrt(20.0), rel=1e-12)
-    assert omega[1] != pytest.approx(2 * math.pi * math.sqrt(10.0), rel=1e-3)
+    assert omega[1] / (2 * math.pi) == pytest.approx(0.7118, abs=1e-4)
 
 
 # --- right-hand sides -------------------------------------------------------------------------
@@ -105,7 +107,9 @@ def test_rest_is_an_equilibrium():
 
 @pytest.fixture(scope="module")
 def stationary_run():
-    return dual_axis.simulate("stationary", T8, q0=(0.1, -0.05, 0.2), **SOURCE_DEVICE)
+    return dual_axis.simulate(
+        "stationary", T8, q0=(0.1, -0.05, 0.2), rtol=RTOL, atol=ATOL, **SOURCE_DEVICE
+    )
 
 
 def test_result_shapes_and_readonly(stationary_run):
@@ -129,7 +133,9 @@ def test_lengths_match_generated_lengths(stationary_run):
 
 def test_energy_conserved_with_stationary_packaging(stationary_run):
     energy = dual_axis.energy(stationary_run)
-    assert np.max(np.abs(energy - energy[0])) / energy[0] <= 1e-9
+    # The integrator's relative error shows in E at about 2 rtol (so from rtol 1e-8 to 1e-10);
+    # a factor of 10 admits that and tightens with the solver.
+    assert np.max(np.abs(energy - energy[0])) / energy[0] <= 10 * RTOL
     run, num = stationary_run, da.generate_numeric()
     np.testing.assert_allclose(energy, num.energy(run.q, run.qdot, run.p.tolist()), rtol=1e-12)
 
@@ -141,20 +147,28 @@ def test_energy_refuses_moving_packaging():
 
 
 def test_damped_energy_decays_monotonically():
-    run = dual_axis.simulate("stationary", T8, q0=(0.1, -0.05, 0.2), c=0.5, **SOURCE_DEVICE)
+    run = dual_axis.simulate(
+        "stationary", T8, q0=(0.1, -0.05, 0.2), c=0.5, rtol=RTOL, atol=ATOL, **SOURCE_DEVICE
+    )
     energy = dual_axis.energy(run)
-    assert np.all(np.diff(energy) <= 1e-12 * energy[0])
+    # dE/dt = −c Σ ℓ̇_j² vanishes only at instants, so E falls over every sample interval; the
+    # fall (≳ 1e-7 E here) dwarfs the integration error (~rtol E), so no slack is needed.
+    assert np.all(np.diff(energy) < 0)
     assert energy[-1] < 0.1 * energy[0]
 
 
-def test_tolerance_halving_changes_states_by_at_most_1e_8():
-    coarse = dual_axis.simulate("revolving", T20, **SOURCE_DEVICE)
-    fine = dual_axis.simulate("revolving", T20, rtol=5e-11, atol=5e-13, **SOURCE_DEVICE)
-    assert _state_diff(coarse, fine) <= 1e-8
+def test_tolerance_halving_changes_states_by_a_few_tolerances():
+    coarse = dual_axis.simulate("revolving", T20, rtol=RTOL, atol=ATOL, **SOURCE_DEVICE)
+    fine = dual_axis.simulate("revolving", T20, rtol=RTOL / 2, atol=ATOL / 2, **SOURCE_DEVICE)
+    # The difference is about the coarse run's own error, ≈ rtol·max|x| + atol (measured about 3
+    # times that from rtol 1e-8 to 1e-10); a factor of 20 admits it and scales with the solver.
+    scale = np.max(np.abs(np.vstack([coarse.q, coarse.qdot])))
+    assert _state_diff(coarse, fine) <= 20 * (RTOL * scale + ATOL)
 
 
 def test_horizontal_release_stays_horizontal():
-    # Mirror symmetry about the x-axis (springs 1↔2, 3↔4) keeps q2 = q3 = 0 (source figure 9).
+    # Mirror symmetry about the x-axis (springs 1↔2, 3↔4) keeps q2 = q3 = 0 (source figure 9):
+    # the right-hand side keeps them zero to rounding, whatever the tolerances.
     run = dual_axis.simulate("stationary", T8, q0=(0.15, 0.0, 0.0), **SOURCE_DEVICE)
     assert np.max(np.abs(run.q[1:])) <= 1e-12 and np.max(np.abs(run.qdot[1:])) <= 1e-12
     assert run.q[0].min() < -0.1  # it does oscillate through the centre
@@ -240,12 +254,20 @@ def test_message_shows_the_bad_value():
         dual_axis.simulate("stationary", [0.0, 1.0], m=-1)
 
 
-def test_integrator_failure_raises(monkeypatch):
-    class Failed:
-        success, message = False, "Required step size is less than spacing between numbers."
+class _Failed:
+    success, message = False, "Required step size is less than spacing between numbers."
+    y = np.zeros((6, 5))
 
-    monkeypatch.setattr(dual_axis, "solve_ivp", lambda *args, **kwargs: Failed())
-    with pytest.raises(RuntimeError, match="revolving_spinning.*step size"):
+
+class _Truncated(_Failed):
+    success, message = True, "The solver successfully reached the end of the integration interval."
+
+
+@pytest.mark.parametrize("result", [_Failed, _Truncated], ids=["failed", "truncated"])
+def test_integrator_failure_raises_naming_the_motion(monkeypatch, result):
+    # A failure, or a "success" with fewer samples than asked for, must not pass as a result.
+    monkeypatch.setattr(dual_axis, "solve_ivp", lambda *args, **kwargs: result())
+    with pytest.raises(RuntimeError, match=rf"'revolving_spinning'.*{result.message}"):
         dual_axis.simulate("revolving_spinning", T8, gamma=5.0)
 
 

@@ -1,13 +1,12 @@
-"""Behaviour under faults: a killed build, a failing notebook, a bad config, a failed
-integration, no network.  Each leaves either the right result or a clear error, and never a
-half-written file."""
+"""Behaviour under faults: a killed build, a failing notebook, a bad config, no network.
+Each leaves either the right result or a clear error, and never a half-written file.  A failed
+integration is tested with each model (test_single_axis.py, test_dual_axis.py)."""
 
 import hashlib
 import re
 from pathlib import Path
 
 import jupytext
-import numpy as np
 import pytest
 import yaml
 
@@ -86,39 +85,6 @@ def test_bad_config_fails_before_any_job_and_touches_nothing(tiny_build, tmp_pat
     assert f"`single_axis.m` ({bad}, line 2): must be > 0, got -1.0" in out, out
     assert "Job stats" not in out and not re.search(r"^\s*(local)?rule \w+:", out, re.M), out
     assert snapshot(tiny_build.root) == before
-
-
-# --- a failed integration ------------------------------------------------------------------------
-
-
-class _Failed:
-    success, message, nfev = False, "Required step size is less than spacing between numbers.", 0
-
-    def __init__(self, rows, n):
-        self.y = np.zeros((rows, n))
-
-
-class _Truncated(_Failed):
-    success, message = True, "The solver successfully reached the end of the integration interval."
-
-
-@pytest.mark.parametrize("result", [_Failed, _Truncated], ids=["failed", "truncated"])
-def test_single_axis_integrator_failure_names_the_case(monkeypatch, result):
-    from mems_accel import forcing, single_axis
-
-    t = np.linspace(0.0, 1.0, 11)
-    monkeypatch.setattr(single_axis, "solve_ivp", lambda *a, **k: result(2, 5))
-    with pytest.raises(RuntimeError, match=r"omega0=2, lam=0\.5, forcing=.*"):
-        single_axis.simulate(omega0=2.0, lam=0.5, forcing=forcing.polynomial(A=1.0), t=t)
-
-
-@pytest.mark.parametrize("result", [_Failed, _Truncated], ids=["failed", "truncated"])
-def test_dual_axis_integrator_failure_names_the_motion(monkeypatch, result):
-    dual_axis = pytest.importorskip("mems_accel.dual_axis")
-    t = np.linspace(0.0, 1.0, 11)
-    monkeypatch.setattr(dual_axis, "solve_ivp", lambda *a, **k: result(6, 5))
-    with pytest.raises(RuntimeError, match="revolving_spinning"):
-        dual_axis.simulate("revolving_spinning", t, gamma=5.0)
 
 
 # --- no network ----------------------------------------------------------------------------------

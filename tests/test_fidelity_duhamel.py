@@ -13,4 +13,7 @@ def test_duhamel_integral_equals_the_closed_form_response(omega0, lam):
     drive = forcing.sinusoidal(F=F, gamma=gamma)
     t = np.linspace(0.2, 6.0, 7)
     q, _ = single_axis.response(omega0=omega0, lam=lam, gamma=gamma, t=t, F=F)
-    assert np.allclose(fidelity.duhamel(omega0, lam, drive.fddot_scalar, t), q, rtol=0, atol=1e-10)
+    epsabs, epsrel = 1e-13, 1e-12  # asked of the quadrature [m, 1]
+    q_duhamel = fidelity.duhamel(omega0, lam, drive.fddot_scalar, t, epsabs=epsabs, epsrel=epsrel)
+    # The quadrature's error is an estimate, not a bound: admit 10 times what was asked.
+    assert np.max(np.abs(q_duhamel - q)) <= 10 * (epsrel * np.max(np.abs(q)) + epsabs)

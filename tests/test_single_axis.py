@@ -105,11 +105,18 @@ def test_bad_arguments_name_the_argument(call, name):
         call()
 
 
-def test_integrator_failure_raises_with_the_case_named(monkeypatch):
-    class Failed:
-        success, message, y = False, "step size became too small", np.zeros((2, 3))
+class _Failed:
+    success, message, y = False, "step size became too small", np.zeros((2, 3))
 
-    monkeypatch.setattr(single_axis, "solve_ivp", lambda *a, **k: Failed())
+
+class _Truncated(_Failed):
+    success, message = True, "The solver successfully reached the end of the integration interval."
+
+
+@pytest.mark.parametrize("result", [_Failed, _Truncated], ids=["failed", "truncated"])
+def test_integrator_failure_raises_with_the_case_named(monkeypatch, result):
+    # A failure, or a "success" with fewer samples than asked for, must not pass as a result.
+    monkeypatch.setattr(single_axis, "solve_ivp", lambda *a, **k: result())
     with pytest.raises(RuntimeError, match=r"omega0=2, lam=0\.5, forcing=polynomial\(A=1\)"):
         single_axis.simulate(omega0=2.0, lam=0.5, forcing=forcing.polynomial(A=1.0), t=T)
 
