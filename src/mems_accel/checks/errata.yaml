@@ -145,8 +145,8 @@ errata:
   correction: '$\Omega_z = \dot\theta + \dot q_3$ is the angular velocity of the proof mass.'
   check: >-
     By source eq. (13), $\Omega_z$ is the rate of change of an orientation; for the source's
-    spinning case $\theta = t/(2\pi)$ it is the constant $[[omega_z]]$ rad/s, a rate of
-    turning with no oscillation.
+    spinning case $\theta = t/(2\pi)$, $\dot\theta$ is the constant $[[omega_z]]$ rad/s and
+    $\Omega_z$ adds $\dot q_3$ to it: a rate of turning, not the frequency of an oscillation.
   compute: claims_dual_axis:angular_velocity
 
 - id: rotation-cross-term
@@ -400,8 +400,9 @@ errata:
   class: error
   quote: 'increasing the damping coefficient shortens the recovery time'
   correction: >-
-    Only up to about critical damping; beyond it the slow pole tends to
-    $\omega_0^2/(2\lambda)$ and recovery lengthens.
+    Only for light damping, and not monotonically: the 2 % settling time is shortest near
+    $\zeta = 0.78$; beyond it recovery lengthens, and for heavy damping the slow pole tends to
+    $\omega_0^2/(2\lambda)$.
   check: >-
     For $\lambda > \omega_0$ the slow decay rate $[[sigma]]$ equals
     $\omega_0^2/(\lambda + \sqrt{\lambda^2 - \omega_0^2})$, which falls with $\lambda$; its
@@ -417,7 +418,7 @@ errata:
     frequency in the band alike; low frequencies are not singled out.
   check: >-
     $\lim_{\gamma \to 0} \omega_0^2 \left|H\right| = [[lim]]$ for every $\lambda$, with
-    $H = 1/(\omega_0^2 - \gamma^2 + 2i\lambda\gamma)$; at $\zeta = [[zeta]]$,
+    $H = -1/(\omega_0^2 - \gamma^2 + 2i\lambda\gamma)$; at $\zeta = [[zeta]]$,
     $\omega_0^2 \left|H\right|$ is [[flat]] at $\gamma/\omega_0 = 0.01, 0.1$.
   compute: claims_linearity:low_frequency
 
@@ -437,7 +438,7 @@ remarks:
   quote: 'where \mathscr{F} is a function of the generalized velocities'
   prints: 'where $\mathscr{F}$ is a function of the generalized velocities'
   correction: >-
-    The dissipation function is written $\mathcal{F}$ in source eqs. (1) and (22) and
-    $\mathscr{F}$ elsewhere; one function is meant throughout.
+    The dissipation function is written in a calligraphic letter in source eqs. (1) and (22)
+    and in a script letter elsewhere; one function is meant throughout.
   check: 'The two spellings are found verbatim in the source text by the tests.'
   compute: quotation

@@ -321,7 +321,7 @@ def nomenclature():
         (sm.Symbol(r"\gamma_\mathrm{max}"), "end of the linear range", "rad/s"),
         (sm.Symbol("q_1"), "displacement of the proof mass from the packaging centre", "m"),
         (sm.Symbol("f"), "packaging position (single axis; with $g$, dual axis)", "m"),
-        (da.k[0], "spring constant of spring $j$ (dual axis; $k_1$ shown)", "N/m"),
+        (sm.Symbol("k_j"), "spring constant of spring $j$ (dual axis)", "N/m"),
         (da.d, "distance from the proof-mass centre to a vertex", "m"),
         (da.Q[2], "rotation of the proof mass relative to the packaging", "rad"),
         (sm.Symbol("theta"), "packaging orientation", "rad"),
