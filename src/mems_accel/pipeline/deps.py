@@ -53,7 +53,7 @@ def _data_files(tree, path):
             yield path.with_name(node.args[0].value)
 
 
-def _with_packages(src, name):
+def _with_packages(name):
     """`name` and every package above it: importing a.b.c runs a/__init__.py and a/b/__init__.py."""
     parts = name.split(".")
     return [".".join(parts[:i]) for i in range(1, len(parts) + 1)]
@@ -63,7 +63,7 @@ def _direct(src, names):
     """The files of the modules `names` refer to (attributes of a module count as the module)."""
     files = set()
     for name in names:
-        for prefix in _with_packages(src, name):
+        for prefix in _with_packages(name):
             if (found := module_file(src, prefix)) is not None:
                 files.add(found)
     return files
