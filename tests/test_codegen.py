@@ -8,6 +8,7 @@ from mems_accel.derivation import dual_axis as da
 from mems_accel.pipeline import codegen
 
 
+@pytest.mark.slow
 def test_saved_code_reproduces_the_generated_functions(tmp_path):
     path = tmp_path / "numeric.json"
     codegen.save_dual_axis(path)

@@ -361,12 +361,14 @@ def test_stiffness_with_and_without_the_square():
     assert float(r["k_printed"]) == pytest.approx(10 / (1 / math.sqrt(2) - 0.3), rel=1e-2)
 
 
+@pytest.mark.slow
 def test_natural_frequencies_by_hand():
     r = cd.natural_frequencies(10)
     assert float(r["omega"]) == pytest.approx(math.sqrt(20), abs=1e-3)
     assert float(r["hz"]) == pytest.approx(math.sqrt(20) / (2 * math.pi), abs=1e-3)
 
 
+@pytest.mark.slow
 def test_dual_axis_damping_and_turning():
     r = cd.damping_rate()
     assert r["C"] == "2 c" and r["decay"] == "c/m"

@@ -113,6 +113,7 @@ def _cli(repo, *args):
     return run([*MANIFEST_CLI, *args], repo, env)
 
 
+@pytest.mark.slow
 def test_a_changed_figure_fails_the_check_with_a_diff_and_accept_takes_it(tmp_path):
     repo = _tree(tmp_path / "repo")
     build = shutil.copytree(repo, tmp_path / "build")

@@ -32,6 +32,7 @@ def test_orbit_ratio_tends_to_the_linear_one_at_second_order_in_the_drive(gamma_
     assert not any(s.broken_down for s in solves.values())
 
 
+@pytest.mark.slow
 def test_gamma_max_tends_to_the_single_axis_value_as_the_drive_vanishes():
     single = float(linearity.gamma_max_exact(OMEGA_T, LAM, SPEC["E"]))
     found = {F: sweep.gamma_max(K, C, F, SPEC) for F in (1e-3, 0.1)}
@@ -43,6 +44,7 @@ def test_gamma_max_tends_to_the_single_axis_value_as_the_drive_vanishes():
     assert all(r.physical for r in found.values())
 
 
+@pytest.mark.slow
 def test_a_broken_down_gamma_max_is_flagged_and_the_vertices_confirm_it():
     found = sweep.gamma_max(K, C, 1.0, SPEC)
     assert not found.physical
@@ -71,6 +73,7 @@ def test_a_broken_down_gamma_max_is_flagged_and_the_vertices_confirm_it():
     assert reach > device.H / 2  # a corner of the proof mass is beyond the packaging wall
 
 
+@pytest.mark.slow
 def test_every_solve_is_recorded_with_its_flag():
     point = sweep.run_point(K, 1.0, 1e-3, SPEC)
     assert point["physical"] and point["F_over_h"] == 1e-3
