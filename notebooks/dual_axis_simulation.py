@@ -16,7 +16,6 @@ workflow = False  # the workflow's injected cell sets True
 params, inputs, outputs = defaults("dual_axis_simulation")
 
 # %%
-
 import numpy as np
 
 from mems_accel import dual_axis

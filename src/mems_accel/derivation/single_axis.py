@@ -184,11 +184,6 @@ def source_forms():
     }
 
 
-def _zero(expr):
-    """True when `expr` simplifies to exactly zero."""
-    return sm.simplify(expr) == 0
-
-
 def _check(name, claim, residual, expect_zero=True):
     residual = sm.simplify(residual)
     passed = (residual == 0) == expect_zero
