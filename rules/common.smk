@@ -10,7 +10,7 @@ from pathlib import Path
 from snakemake.exceptions import WorkflowError
 
 from mems_accel.pipeline import config as mconfig
-from mems_accel.pipeline import deps, paths
+from mems_accel.pipeline import deps, numerics, paths, warm
 from mems_accel.pipeline.steps import STEPS, inputs_of, params_of
 
 CHECKOUT = Path(workflow.basedir)
@@ -20,11 +20,15 @@ SRC = CHECKOUT / "src"
 # checkout's package first on the path.
 os.environ["PATH"] = os.pathsep.join([os.path.dirname(sys.executable), os.environ.get("PATH", "")])
 os.environ["PYTHONPATH"] = os.pathsep.join(filter(None, [str(SRC), os.environ.get("PYTHONPATH")]))
+# The same floating-point kernels on every machine, so that figure bytes do not follow the CPU.
+NUMERIC_ENV = numerics.environment()
+os.environ.update(NUMERIC_ENV)
 
 
 envvars:
     "PATH",
     "PYTHONPATH",
+    *NUMERIC_ENV,
 
 
 # Validate before any job runs: config/config.yaml, then each --configfile over it, then the
@@ -93,13 +97,17 @@ def nb_spec(name):
     return json.dumps(spec, sort_keys=True)
 
 
+# Jobs run their module through mems_accel.pipeline.warm: forked from a process that has
+# already imported NumPy, SciPy, SymPy and Matplotlib (the template, kept for the length of
+# the build; see onstart).
 NOTEBOOK_SHELL = (
-    "python -m mems_accel.pipeline.notebook {input.notebook} --spec {params.spec:q}"
-    " --ipynb {output.ipynb} --html {output.html} 2> >(tee {log} >&2)"
+    "python -m mems_accel.pipeline.warm mems_accel.pipeline.notebook {input.notebook}"
+    " --spec {params.spec:q} --ipynb {output.ipynb} --html {output.html} 2> >(tee {log} >&2)"
 )
 
 
 _BUILD_LOCK = []  # holds the open lock file for the life of the build
+_TEMPLATE = []  # the warm template process of this build
 
 
 onstart:
@@ -115,3 +123,18 @@ onstart:
             f"another build is running in {Path.cwd()} (it holds {lock_path})"
         ) from None
     _BUILD_LOCK.append(handle)
+    _TEMPLATE.append(warm.Template())
+    os.environ[warm.VARIABLE] = _TEMPLATE[0].path
+
+
+def _stop_template():
+    while _TEMPLATE:
+        _TEMPLATE.pop().stop()
+
+
+onsuccess:
+    _stop_template()
+
+
+onerror:
+    _stop_template()

@@ -29,8 +29,8 @@ rule report:
     benchmark:
         "benchmarks/report.tsv"
     shell:
-        "python -m mems_accel.pipeline.report {input.source} --template {input.template}"
-        " --css {input.css} --bibliography {input.bibliography} --results {input.results} --pdf {output.pdf} --html {output.html}"
+        "python -m mems_accel.pipeline.warm mems_accel.pipeline.report {input.source}"
+        " --template {input.template} --css {input.css} --bibliography {input.bibliography} --results {input.results} --pdf {output.pdf} --html {output.html}"
         " --captions {output.captions} 2> >(tee {log} >&2)"
 
 
@@ -54,4 +54,4 @@ rule rulegraph:
         "logs/rulegraph.log",
     shell:
         "python -m snakemake -s {input.snakefile} --rulegraph --nolock --quiet all 2> >(tee {log} >&2)"
-        " | python -m mems_accel.figures.dag > {output}"
+        " | python -m mems_accel.pipeline.warm mems_accel.figures.dag > {output}"

@@ -25,6 +25,6 @@ rule sweep_point:
     params:
         spec=json.dumps(config["sweep"], sort_keys=True),
     shell:
-        "python -m mems_accel.pipeline.sweep_point --k {wildcards.k} --c {wildcards.c}"
-        " --F {wildcards.F} --spec {params.spec:q} --numeric {input.numeric} --out {output}"
+        "python -m mems_accel.pipeline.warm mems_accel.pipeline.sweep_point"
+        " --k {wildcards.k} --c {wildcards.c} --F {wildcards.F} --spec {params.spec:q} --numeric {input.numeric} --out {output}"
         " 2> >(tee {log} >&2)"

@@ -255,7 +255,7 @@ class Kill:
 
 
 def processes_in(root):
-    """Processes (notebook kernels included) whose working directory is `root`."""
+    """Processes (the warm template and its forks included) whose working directory is `root`."""
     found = []
     for d in Path("/proc").glob("[0-9]*"):
         try:
@@ -284,7 +284,7 @@ def kill_midway(cmd, root, env):
             except ProcessLookupError:
                 pass
             build.wait()
-    # The notebook kernels run in sessions of their own; they notice the dead runner and exit.
+    # Anything that outlived the kill (it should not) is killed too, and reported.
     deadline = time.monotonic() + 30
     while (
         alive := [p for p in processes_in(root) if p != os.getpid()]

@@ -1,5 +1,6 @@
 """The notebook runner: parameters reach the notebook, failures name the cell."""
 
+import base64
 import json
 import sys
 from pathlib import Path
@@ -62,6 +63,49 @@ def test_failing_cell_is_named_and_nothing_is_written(tmp_path):
     message = str(err.value)
     assert "bad.py" in message and "code cell 3" in message and "broken on purpose" in message
     assert not ipynb.exists() and not html.exists()
+
+
+RICH = """# %% tags=["parameters"]
+params, inputs, outputs = {}, {}, {}
+
+# %%
+import matplotlib.pyplot as plt
+print("before")
+fig, ax = plt.subplots()
+ax.plot([0, 1], [1, 0])
+print("after")
+6 * 7
+"""
+
+
+def test_outputs_are_kept_in_order_with_the_figure_inline(tmp_path):
+    source = tmp_path / "rich.py"
+    source.write_text(RICH)
+    notebook.execute(source, {}, {}, {}, tmp_path / "r.ipynb", tmp_path / "r.html")
+    cell = nbformat.read(tmp_path / "r.ipynb", as_version=4).cells[-1]
+    kinds = [(o.output_type, o.get("name")) for o in cell.outputs]
+    # The figure is shown when the cell ends, after its value, as a kernel shows it.
+    assert kinds == [("stream", "stdout"), ("execute_result", None), ("display_data", None)]
+    assert cell.outputs[0].text == "before\nafter\n"
+    assert cell.outputs[1].data["text/plain"] == "42" and cell.execution_count == 2
+    png = base64.b64decode(cell.outputs[2].data["image/png"])
+    assert png.startswith(b"\x89PNG")
+    assert "<img" in (tmp_path / "r.html").read_text()
+
+
+def test_a_cell_that_runs_too_long_fails_the_step(tmp_path):
+    source = tmp_path / "slow.py"
+    source.write_text(GOOD + "\n# %%\nimport time\ntime.sleep(30)\n")
+    with pytest.raises(notebook.NotebookFailed, match="code cell 3.*TimeoutError"):
+        notebook.execute(
+            source,
+            {"x": 1},
+            {},
+            {"out": str(tmp_path / "o")},
+            tmp_path / "s.ipynb",
+            tmp_path / "s.html",
+            timeout=1,
+        )
 
 
 def test_notebook_without_parameters_cell_is_refused(tmp_path):

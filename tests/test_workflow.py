@@ -11,7 +11,7 @@ from pathlib import Path
 
 import pytest
 
-from conftest import ROOT, SNAKEMAKE, TINY, ForkedSnakemake, run, scheduled, workflow
+from conftest import ROOT, TINY, ForkedSnakemake, scheduled, workflow
 from mems_accel.pipeline import deps, manifest, paths
 from mems_accel.pipeline.steps import STEPS
 
@@ -19,17 +19,19 @@ NOTEBOOK_RUNNER = ROOT / paths.PACKAGE / "pipeline" / "notebook.py"
 
 
 @pytest.mark.slow
-def test_lint_finds_nothing_but_the_missing_conda_environments():
+def test_lint_finds_nothing_but_the_missing_conda_environments(tmp_path):
     """The one lint left is by design: the project installs with pip, not conda."""
-    proc = run([*SNAKEMAKE, "--lint"])
+    proc = workflow(tmp_path, "--lint")  # in a folder of its own, as the --dag below
     text = proc.stdout + proc.stderr
     found = {line.strip() for line in text.splitlines() if line.startswith("    * ")}
     assert found <= {"* Specify a conda environment or container for each rule.:"}, found
 
 
 @pytest.mark.slow
-def test_dag_is_rendered_without_graphviz():
-    proc = run([*SNAKEMAKE, "--dag", "--cores", "1"])
+def test_dag_is_rendered_without_graphviz(tmp_path):
+    # In a folder of its own: Snakemake logs even a --dag, and the checkout must stay as it is
+    # while the shared builds run.
+    proc = workflow(tmp_path, "--dag")
     assert proc.returncode == 0 and "digraph" in proc.stdout
 
 

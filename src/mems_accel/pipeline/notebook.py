@@ -1,11 +1,12 @@
 """Run a jupytext notebook as one workflow step.
 
 The workflow hands each notebook its parameters and its file paths in a cell that takes the
-place of the cell tagged ``parameters`` (which holds the hand-run defaults), executes it in a fresh
-kernel in the build folder, and keeps the executed notebook and an HTML rendering of it.  A
-failing cell fails the step with the notebook and the cell named; nothing is written but a
-copy of the failed notebook under ``logs/``.  Every declared input must be opened by the
-notebook: a step that declares a file it never reads fails too.
+place of the cell tagged ``parameters`` (which holds the hand-run defaults), executes it in
+the step's own process in the build folder (:mod:`mems_accel.pipeline.shell`), and keeps the
+executed notebook and an HTML rendering of it.  A failing cell fails the step with the
+notebook and the cell named; nothing is written but a copy of the failed notebook under
+``logs/``.  Every declared input must be opened by the notebook: a step that declares a file
+it never reads fails too.
 
 Command line (what the rules call)::
 
@@ -19,7 +20,6 @@ import argparse
 import base64
 import json
 import os
-import shutil
 import sys
 import tempfile
 from pathlib import Path
@@ -72,15 +72,16 @@ def _injected_cell(params, inputs, outputs):
     return nbformat.v4.new_code_cell(source, metadata={"tags": ["injected-parameters"]})
 
 
-# Cells the runner adds around the notebook to learn which files it opened; not kept.
-_AUDIT_START = """import os as _os, sys as _sys
-_opened = set()
-def _audit(event, args):
-    if event == "open" and isinstance(args[0], (str, bytes, _os.PathLike)):
-        _opened.add(_os.path.realpath(_os.fsdecode(args[0])))
-_sys.addaudithook(_audit)
-del _audit"""
-_AUDIT_END = "import json as _json; print(_json.dumps(sorted(_opened)))"
+class _OpenedFiles:
+    """The files this process opens while recording (an audit hook cannot be removed)."""
+
+    def __init__(self):
+        self.paths, self.recording = set(), False
+        sys.addaudithook(self._audit)
+
+    def _audit(self, event, args):
+        if self.recording and event == "open" and isinstance(args[0], (str, bytes, os.PathLike)):
+            self.paths.add(os.path.realpath(os.fsdecode(args[0])))
 
 
 def _inject(nb, cell):
@@ -113,49 +114,34 @@ def _failure(source, nb):
 
 def execute(source, params, inputs, outputs, ipynb, html, timeout=600):
     """Execute notebook `source` with the given parameters; write `ipynb` and `html`."""
-    from jupyter_client.manager import KernelManager
-
-    # Local sockets in a private folder: concurrent jobs never share an address.  The kernel
-    # is started first, so that it boots while this process reads the notebook.
-    sockets = tempfile.mkdtemp(prefix="mems-accel-kernel-")
-    km = KernelManager(kernel_name="python3", transport="ipc", ip=os.path.join(sockets, "kernel"))
-    km.start_kernel(cwd=os.getcwd())
-    try:
-        nb, opened = _run(source, km, params, inputs, outputs, timeout)
-    finally:
-        km.shutdown_kernel(now=True)  # the client does not own a kernel it was handed
-        shutil.rmtree(sockets, ignore_errors=True)
+    nb, opened = _run(source, params, inputs, outputs, timeout)
     _check_inputs_read(source, inputs, opened)
     _write(nb, ipynb, html)
 
 
-def _run(source, km, params, inputs, outputs, timeout):
-    """Execute the notebook in the started kernel `km`; return it and the files it opened."""
+def _run(source, params, inputs, outputs, timeout):
+    """Execute the notebook in this process; return it and the files it opened."""
     import jupytext
     import nbformat
-    from nbclient import NotebookClient
-    from nbclient.exceptions import CellExecutionError
+
+    from mems_accel.pipeline import shell
 
     nb = jupytext.read(source)
     _inject(nb, _injected_cell(params, inputs, outputs))
-    nb.cells.insert(0, nbformat.v4.new_code_cell(_AUDIT_START))
-    nb.cells.append(nbformat.v4.new_code_cell(_AUDIT_END))
-    client = NotebookClient(
-        nb, km=km, timeout=timeout, resources={"metadata": {"path": os.getcwd()}}
-    )
+    opened = _OpenedFiles()
+    opened.recording = True
     try:
-        client.execute()
-    except CellExecutionError:
-        del nb.cells[0], nb.cells[-1]
+        shell.run(nb, timeout)
+    except shell.CellFailed:
+        opened.recording = False
         failed = paths.LOGS / "notebooks" / f"{Path(source).stem}.failed.ipynb"
         failed.parent.mkdir(parents=True, exist_ok=True)
         nbformat.write(nb, failed)
         raise NotebookFailed(
             _failure(source, nb) + f"\n  executed notebook kept at {failed}"
         ) from None
-    opened = json.loads(nb.cells[-1].outputs[0]["text"])
-    del nb.cells[0], nb.cells[-1]
-    return nb, opened
+    opened.recording = False
+    return nb, opened.paths
 
 
 def _check_inputs_read(source, inputs, opened):

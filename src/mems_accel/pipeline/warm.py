@@ -1,0 +1,249 @@
+"""Warm starts: workflow jobs forked from a process that has already imported the libraries.
+
+Every job of a build is a fresh Python process that spends about two seconds importing
+NumPy, SciPy, SymPy, Matplotlib and Jupyter's libraries before it computes anything; with
+two dozen jobs that was half of a cold build.  For the length of a build, the workflow keeps
+one *template* process that has imported those (third-party code only, never this package)
+and forks it for each job, so a job starts with them in memory.  The fork is a process of its
+own, as a cold start is: it takes the job's working directory, environment, arguments and
+standard streams, imports this package afresh from the job's path, runs the module as
+``__main__`` and exits with its exit code.
+
+A job runs its module through this one::
+
+    python -m mems_accel.pipeline.warm MODULE [ARGS...]
+
+With ``MEMS_ACCEL_WARM`` naming the template's socket it asks the template for a fork and
+waits for it, passing on SIGINT, SIGTERM and SIGHUP; a fork whose job dies exits too.  Without
+a template (a dry run, a cluster node, the variable unset) it runs ``python -m MODULE ARGS``
+itself.  Only the standard library is imported here, so the job's own process stays small.
+"""
+
+import atexit
+import contextlib
+import importlib
+import json
+import os
+import runpy
+import signal
+import socket
+import struct
+import subprocess
+import sys
+import tempfile
+import threading
+import time
+import traceback
+from pathlib import Path
+
+VARIABLE = "MEMS_ACCEL_WARM"  # the template's socket, set for the jobs of a build
+# What every job imports anyway; nothing of this package (a job imports its checkout's own).
+PRELOAD = (
+    "numpy",
+    "scipy.integrate",
+    "scipy.linalg",
+    "scipy.optimize",
+    "scipy.special",
+    "sympy",
+    "matplotlib.pyplot",
+    "PIL.Image",
+    "yaml",
+    "jsonschema",
+    "nbformat",
+    "jupytext",
+    "IPython.core.interactiveshell",
+    "pdfminer.high_level",
+)
+_HEADER = struct.Struct("!I")
+_STREAMS = (0, 1, 2)
+
+
+def _send(conn, obj, fds=()):
+    data = json.dumps(obj).encode()
+    socket.send_fds(conn, [_HEADER.pack(len(data)) + data], list(fds))
+
+
+def _recv(conn):
+    """One message and the file descriptors sent with it; ``None`` when the peer is gone."""
+    head, fds, _, _ = socket.recv_fds(conn, _HEADER.size, len(_STREAMS))
+    if len(head) < _HEADER.size:
+        return None, fds
+    (size,) = _HEADER.unpack(head)
+    data = b""
+    while len(data) < size:
+        chunk = conn.recv(size - len(data))
+        if not chunk:
+            return None, fds
+        data += chunk
+    return json.loads(data), fds
+
+
+# --- the job's side ----------------------------------------------------------------------------
+
+
+def run(module, args):
+    """Run `module` with `args` in a fork of the template, or cold without one; its exit code."""
+    conn = _connect(os.environ.get(VARIABLE))
+    if conn is None:
+        os.execv(sys.executable, [sys.executable, "-m", module, *args])
+    with conn:
+        request = {"module": module, "argv": args, "cwd": os.getcwd(), "env": dict(os.environ)}
+        _send(conn, request, _STREAMS)
+        started, _ = _recv(conn)
+        if started is None:
+            print(f"error: the warm template did not start {module}", file=sys.stderr)
+            return 1
+        for sig in (signal.SIGINT, signal.SIGTERM, signal.SIGHUP):
+            signal.signal(sig, lambda signum, _frame: _kill(started["pid"], signum))
+        done, _ = _recv(conn)
+    if done is None:
+        print(f"error: {module} ended without an exit code (killed?)", file=sys.stderr)
+        return 1
+    return done["code"]
+
+
+def _connect(path):
+    if not path:
+        return None
+    conn = socket.socket(socket.AF_UNIX, socket.SOCK_STREAM)
+    try:
+        conn.connect(path)
+    except OSError:  # no template here: a cold start does the same work
+        conn.close()
+        return None
+    return conn
+
+
+def _kill(pid, signum):
+    with contextlib.suppress(ProcessLookupError):
+        os.kill(pid, signum)
+
+
+# --- the template's side -----------------------------------------------------------------------
+
+
+def serve(path, parent):
+    """Listen on `path` (bound before the imports, so early jobs queue), fork per request.
+
+    Exits when process `parent` (the build) is gone.
+    """
+    listener = socket.socket(socket.AF_UNIX, socket.SOCK_STREAM)
+    listener.bind(path)
+    listener.listen(64)
+    for name in PRELOAD:
+        importlib.import_module(name)
+    signal.signal(signal.SIGCHLD, signal.SIG_IGN)  # forks report to their job, not to us
+    listener.settimeout(1.0)
+    while os.getppid() == parent:
+        try:
+            conn, _ = listener.accept()
+        except TimeoutError:
+            continue
+        conn.settimeout(None)
+        request, fds = _recv(conn)
+        if request is not None and os.fork() == 0:
+            listener.close()
+            _child(conn, request, fds)  # never returns
+        for fd in fds:
+            os.close(fd)
+        conn.close()
+
+
+def _child(conn, request, fds):
+    code = 1
+    try:
+        _become_job(request, fds)
+        _send(conn, {"pid": os.getpid()})
+        # A job killed outright (SIGKILL) cannot pass the signal on: its socket closing can.
+        threading.Thread(target=_exit_when_closed, args=(conn,), daemon=True).start()
+        code = _run_module(request["module"], request["argv"])
+    except BaseException:
+        traceback.print_exc()
+    finally:
+        with contextlib.suppress(Exception):
+            atexit._run_exitfuncs()
+            sys.stdout.flush()
+            sys.stderr.flush()
+        with contextlib.suppress(OSError):
+            _send(conn, {"code": code})
+        os._exit(code)
+
+
+def _become_job(request, fds):
+    """Take the job's streams, folder, environment and path, as a cold start would have them."""
+    for sig in (signal.SIGCHLD, signal.SIGTERM, signal.SIGHUP):
+        signal.signal(sig, signal.SIG_DFL)
+    signal.signal(signal.SIGINT, signal.default_int_handler)
+    for target, fd in zip(_STREAMS, fds):
+        os.dup2(fd, target)
+        os.close(fd)
+    os.chdir(request["cwd"])
+    os.environ.clear()
+    os.environ.update(request["env"])
+    job_path = [p for p in request["env"].get("PYTHONPATH", "").split(os.pathsep) if p]
+    sys.path[:] = [request["cwd"], *job_path, *(p for p in sys.path[1:] if p not in job_path)]
+    for name in [m for m in sys.modules if m == "mems_accel" or m.startswith("mems_accel.")]:
+        del sys.modules[name]  # this module's own package: the job imports its checkout's
+
+
+def _exit_when_closed(conn):
+    with contextlib.suppress(OSError):
+        while conn.recv(1):
+            pass
+    os._exit(1)
+
+
+def _run_module(module, argv):
+    sys.argv = [module, *argv]
+    try:
+        runpy.run_module(module, run_name="__main__", alter_sys=True)
+    except SystemExit as done:
+        if done.code is None or isinstance(done.code, int):
+            return done.code or 0
+        print(done.code, file=sys.stderr)
+        return 1
+    return 0
+
+
+# --- the build's side --------------------------------------------------------------------------
+
+
+class Template:
+    """The template process of one build: started at the build's start, stopped at its end."""
+
+    def __init__(self):
+        self.folder = tempfile.mkdtemp(prefix="mems-accel-warm-")  # short: sockets have a limit
+        self.path = str(Path(self.folder) / "socket")
+        self.process = subprocess.Popen(
+            [sys.executable, "-m", __name__, "--serve", self.path, str(os.getpid())],
+            stdin=subprocess.DEVNULL,
+        )
+        # The socket is bound before the imports: once it is there, jobs can queue on it.
+        deadline = time.monotonic() + 30
+        while not os.path.exists(self.path) and self.process.poll() is None:
+            if time.monotonic() > deadline:
+                break  # jobs start cold rather than wait
+            time.sleep(0.01)
+
+    def stop(self):
+        self.process.terminate()
+        with contextlib.suppress(subprocess.TimeoutExpired):
+            self.process.wait(timeout=5)
+        with contextlib.suppress(OSError):
+            os.unlink(self.path)
+            os.rmdir(self.folder)
+
+
+def main(argv=None):
+    argv = sys.argv[1:] if argv is None else argv
+    if argv[:1] == ["--serve"]:
+        serve(argv[1], int(argv[2]))
+        return 0
+    if not argv:
+        print("usage: python -m mems_accel.pipeline.warm MODULE [ARGS...]", file=sys.stderr)
+        return 2
+    return run(argv[0], argv[1:])
+
+
+if __name__ == "__main__":
+    sys.exit(main())
