@@ -155,3 +155,22 @@ def test_alt_text_keeps_double_dots_that_plain_text_cannot_print():
         [r"![Reading against $\ddot{f}_2$ and $\ddot f$.](figures/x.png){#fig-x}"]
     )
     assert alt["fig-x"] == "Reading against f\u0308₂ and f\u0308."
+
+
+def test_captions_convert_together_each_into_its_own_file(tmp_path):
+    LONG = "long enough to wrap over more than one line of reStructuredText " * 3
+    text = (
+        "![A *first* caption with $q_1$.](figures/a.png){#fig-a}\n\n"
+        f"![A second one, **bold**, {LONG}.](figures/b.png){{#fig-b width=50%}}\n"
+    )
+    captions = [tmp_path / "a.rst", tmp_path / "b.rst", tmp_path / "c.rst"]
+    report.write_captions(text, report.Resolver(), captions)
+    one_by_one = [
+        report.pandoc(["-f", "markdown", "-t", "rst"], caption)
+        for caption in (
+            "A *first* caption with $q_1$.",
+            f"A second one, **bold**, {LONG}.",
+            "A figure of the workflow that the report does not show.",
+        )
+    ]
+    assert [p.read_text() for p in captions] == one_by_one

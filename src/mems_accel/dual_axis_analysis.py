@@ -13,7 +13,6 @@
 * :func:`rotational_cubic_stiffness`, :func:`orbit_amplitude`: closed forms quoted in the report.
 """
 
-import functools
 import math
 
 import numpy as np
@@ -25,20 +24,10 @@ from mems_accel import device, dual_axis, single_axis
 N_PRESCRIBED = 9  # f, g, θ and their first and second derivatives
 
 
-@functools.lru_cache(maxsize=None)
-def _stiffness_function():
-    """Lambdified Hessian of U at rest, built on first use: ``K(p)`` → shape (3, 3)."""
-    import sympy as sm
-
-    from mems_accel.derivation import dual_axis as da
-
-    return sm.lambdify([da.P], da.stiffness_at_rest())
-
-
 def stiffness_matrix(k=device.K, m=device.M, h=device.H, d=device.D):
     """Hessian of the potential energy at rest, shape (3, 3) [N/m, N/rad, N m/rad²]."""
     p = device.parameters(k, m, h, d, 0.0)
-    return np.array(_stiffness_function()(p), dtype=float)
+    return np.array(dual_axis.numeric().stiffness(p), dtype=float)
 
 
 def natural_frequencies(k=device.K, m=device.M, h=device.H, d=device.D):

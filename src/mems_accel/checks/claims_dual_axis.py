@@ -38,15 +38,29 @@ def lengths(q=Q, angle=theta):
     return out
 
 
+# Symbols are replaced by numbers with xreplace, a plain walk of the tree: nothing here needs
+# subs' pattern matching, which took four fifths of the time.
+_REST = {**dict.fromkeys(Q, 0), theta: 0}
+
+
 def _at_rest(expr):
-    return expr.subs(dict.fromkeys(Q, 0)).subs(theta, 0)
+    return expr.xreplace(_REST)
 
 
 def _hessian(expr, symbols, values):
-    """∂²expr/∂a∂b at rest (q = 0, θ = 0) for the numbers `values`, as floats, shape (n, n)."""
-    expr = expr.subs(theta, 0).subs(values)  # numbers first: the derivatives stay small
-    first = [expr.diff(a) for a in symbols]
-    return np.array([[float(_at_rest(da.diff(b)).evalf()) for b in symbols] for da in first])
+    """∂²expr/∂a∂b at rest (q = 0, θ = 0) for the numbers `values`, as floats, shape (n, n).
+
+    Numbers go in first, and for each entry every other q is put at rest before the two
+    derivatives (they do not differentiate it), so the expressions stay small.
+    """
+    expr = expr.xreplace({theta: 0, **values})
+    n = len(symbols)
+    H = np.empty((n, n))
+    for i, a in enumerate(symbols):
+        for j, b in enumerate(symbols[i:], start=i):
+            kept = expr.xreplace({q: 0 for q in Q if q not in (a, b)})
+            H[i, j] = H[j, i] = float(_at_rest(kept.diff(a).diff(b)).evalf())
+    return H
 
 
 def potential(springs, squared=True):

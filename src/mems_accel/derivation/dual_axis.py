@@ -312,12 +312,14 @@ class NumericModel:
     * ``forcing(q, qdot, r, p)`` → list of 3 floats (``math`` module: fast on scalars)
     * ``lengths(q, r, p)`` → list of 4 spring lengths (NumPy; arrays broadcast)
     * ``energy(q, qdot, p)`` → T + U with the packaging at rest (NumPy; arrays broadcast)
+    * ``stiffness(p)`` → ndarray, shape (3, 3): :func:`stiffness_at_rest`
     """
 
     mass_matrix: object
     forcing: object
     lengths: object
     energy: object
+    stiffness: object
 
 
 @functools.lru_cache(maxsize=None)
@@ -336,6 +338,7 @@ def generate_numeric():
         forcing=sm.lambdify([Q, QDOT, R, P], list(to_plain(der.forcing)), cse=True, modules="math"),
         lengths=sm.lambdify([Q, R, P], ell, cse=True),
         energy=sm.lambdify([Q, QDOT, P], to_plain(der.T + der.U).xreplace(at_rest), cse=True),
+        stiffness=sm.lambdify([P], stiffness_at_rest()),
     )
 
 
@@ -345,4 +348,5 @@ NUMERIC_NAMESPACES = {
     "forcing": "math",
     "lengths": "numpy",
     "energy": "numpy",
+    "stiffness": "numpy",
 }

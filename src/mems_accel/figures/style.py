@@ -2,12 +2,13 @@
 
 Every figure goes through :func:`savefig`, which drops the metadata that would change from
 one build to the next (software version, creation date), so a figure's bytes depend on the
-code and the pinned packages alone.  The figure stays open, so that a notebook shows it under
-its cell; the backend is whatever the process has (inline in a notebook, Agg in a script).
+code and the pinned packages alone.  In a notebook the saved PNG itself is shown under its
+cell, so what a reader sees there is the file, drawn once; in a script the figure stays open.
 """
 
 import io
 import os
+import sys
 from pathlib import Path
 
 import matplotlib.pyplot as plt
@@ -34,7 +35,22 @@ def savefig(fig, path):
         format=path.suffix.lstrip(".").lower(),
         metadata=_NO_METADATA.get(path.suffix.lower(), {}),
     )
-    return atomic_write(path, buffer.getvalue())
+    atomic_write(path, buffer.getvalue())
+    _show_saved(fig, path, buffer.getvalue())
+    return path
+
+
+def _show_saved(fig, path, data):
+    """Under IPython, display the saved PNG at screen size and close the figure."""
+    if path.suffix.lower() != ".png" or "IPython" not in sys.modules:
+        return
+    from IPython import get_ipython
+    from IPython.display import Image, display
+
+    if get_ipython() is None:
+        return
+    display(Image(data=data, width=round(fig.get_figwidth() * plt.rcParams["figure.dpi"])))
+    plt.close(fig)  # the inline backend would draw it a second time
 
 
 def figure(*args, **kwargs):

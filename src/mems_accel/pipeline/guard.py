@@ -155,9 +155,15 @@ def html_text(page):
 
 
 def glyphs(pdf):
-    """Every glyph of the PDF (bytes), page by page in content order; and the page sizes."""
-    from pdfminer.high_level import extract_pages
+    """Every glyph of the PDF (bytes), page by page in content order; and the page sizes.
+
+    The pages are interpreted without pdfminer's layout analysis (grouping glyphs into lines
+    and boxes), which the checks do not use and which took a fifth of the time.
+    """
+    from pdfminer.converter import PDFPageAggregator
     from pdfminer.layout import LTChar
+    from pdfminer.pdfinterp import PDFPageInterpreter, PDFResourceManager
+    from pdfminer.pdfpage import PDFPage
 
     found, sizes = [], []
 
@@ -167,9 +173,14 @@ def glyphs(pdf):
         for child in getattr(obj, "_objs", None) or ():
             walk(child, n)
 
-    for n, page in enumerate(extract_pages(io.BytesIO(pdf), laparams=None), start=1):
-        sizes.append((page.width, page.height))
-        walk(page, n)
+    resources = PDFResourceManager(caching=True)
+    device = PDFPageAggregator(resources, laparams=None)
+    interpreter = PDFPageInterpreter(resources, device)
+    for n, page in enumerate(PDFPage.get_pages(io.BytesIO(pdf)), start=1):
+        interpreter.process_page(page)
+        layout = device.get_result()
+        sizes.append((layout.width, layout.height))
+        walk(layout, n)
     return found, sizes
 
 

@@ -102,11 +102,11 @@ class _Shell(InteractiveShell):
 
 def _shell():
     """The process's shell, fresh: a second notebook in one process (tests) starts clean."""
+    if "matplotlib.pyplot" in sys.modules:  # no figure of the process's own shows as the notebook's
+        sys.modules["matplotlib.pyplot"].close("all")
     if _Shell.initialized():
         shell = _Shell.instance()
         shell.reset(new_session=True)  # namespace emptied, counts from 1 again
-        if "matplotlib.pyplot" in sys.modules:
-            sys.modules["matplotlib.pyplot"].close("all")
         return shell
     config = Config()
     config.HistoryManager.enabled = False  # no history database outside the build folder
