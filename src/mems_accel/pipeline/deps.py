@@ -28,21 +28,22 @@ def module_file(src, name):
     return None
 
 
-def _imported_names(tree):
-    """Dotted names of the mems_accel modules (or module attributes) a syntax tree imports."""
-    for node in ast.walk(tree):
+@functools.lru_cache(maxsize=None)
+def _scan(path):
+    """What the Python source `path` imports and opens, from one walk of its syntax tree.
+
+    Returns the dotted names of the mems_accel modules (or module attributes) it imports, and
+    the files it names beside itself with ``Path(__file__).with_name("...")``.
+    """
+    path = Path(path)
+    names, data = set(), set()
+    for node in ast.walk(ast.parse(path.read_text(), filename=str(path))):
         if isinstance(node, ast.Import):
-            yield from (a.name for a in node.names if a.name.split(".")[0] == PACKAGE)
+            names |= {a.name for a in node.names if a.name.split(".")[0] == PACKAGE}
         elif isinstance(node, ast.ImportFrom) and node.level == 0 and node.module:
             if node.module.split(".")[0] == PACKAGE:
-                yield node.module
-                yield from (f"{node.module}.{a.name}" for a in node.names)
-
-
-def _data_files(tree, path):
-    """Files a module names beside itself with ``Path(__file__).with_name("...")``."""
-    for node in ast.walk(tree):
-        if (
+                names |= {node.module, *(f"{node.module}.{a.name}" for a in node.names)}
+        elif (
             isinstance(node, ast.Call)
             and isinstance(node.func, ast.Attribute)
             and node.func.attr == "with_name"
@@ -50,7 +51,8 @@ def _data_files(tree, path):
             and isinstance(node.args[0], ast.Constant)
             and isinstance(node.args[0].value, str)
         ):
-            yield path.with_name(node.args[0].value)
+            data.add(path.with_name(node.args[0].value))
+    return frozenset(names), frozenset(data)
 
 
 def _with_packages(name):
@@ -71,10 +73,8 @@ def _direct(src, names):
 
 @functools.lru_cache(maxsize=None)
 def _module_deps(path):
-    path = Path(path)
-    tree = ast.parse(path.read_text(), filename=str(path))
-    names = set(_imported_names(tree))
-    return frozenset(_direct(_src_of(path), names) | set(_data_files(tree, path)))
+    names, data = _scan(path)
+    return frozenset(_direct(_src_of(path), names) | data)
 
 
 def _src_of(path):
@@ -104,8 +104,8 @@ def closure(files, src):
     src = Path(src).resolve()
     todo = set()
     for f in map(Path, files):
-        text = f.read_text()
         if f.suffix == ".smk" or f.name == "Snakefile":
+            text = f.read_text()
             names = {m[3] or m[1] for m in _SMK_IMPORT.finditer(text)}
             names |= {
                 f"{m[1]}.{n.strip()}"
@@ -115,7 +115,7 @@ def closure(files, src):
             }
             todo |= _direct(src, names)
         else:
-            todo |= _direct(src, set(_imported_names(ast.parse(text, filename=str(f)))))
+            todo |= _direct(src, _scan(f.resolve())[0])
     seen = set()
     while todo:
         path = todo.pop().resolve()
