@@ -409,3 +409,20 @@ def test_orbit_amplitude_closed_form():
     assert dual_axis_analysis.orbit_amplitude(2.0, c=1.0) == pytest.approx(
         4.0 / math.hypot(16.0, 4.0), rel=1e-15
     )
+
+
+def test_the_diagonal_mass_matrix_solve_agrees_with_a_general_solve():
+    """The right-hand side divides by M's diagonal; a general solve of M a = f agrees."""
+    num = dual_axis.numeric()
+    p = dual_axis.parameters()
+    r_of_t = dual_axis.kinematics("revolving_spinning", 1.3)
+    rhs = dual_axis.make_rhs("revolving_spinning", 1.3)
+    rng = np.random.default_rng(7)
+    for _ in range(100):
+        x, t = rng.normal(scale=0.1, size=6), rng.uniform(0, 20)
+        q, u = x[:3].tolist(), x[3:].tolist()
+        general = np.linalg.solve(
+            num.mass_matrix(q, p.tolist()), num.forcing(q, u, r_of_t(t), p.tolist())
+        )
+        np.testing.assert_allclose(rhs(t, x, p)[3:], general, rtol=1e-15, atol=0)
+        np.testing.assert_array_equal(rhs(t, x, p)[:3], x[3:])

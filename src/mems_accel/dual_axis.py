@@ -190,8 +190,10 @@ def make_rhs(motion="stationary", gamma=1.0, backend="generated", F=REVOLUTION):
         # Python floats: the math-module forcing is fastest on them.
         x, p = np.asarray(x, dtype=float), np.asarray(p, dtype=float).tolist()
         q, u = x[:3].tolist(), x[3:].tolist()
-        udot = np.linalg.solve(num.mass_matrix(q, p), num.forcing(q, u, r_of_t(t), p))
-        return np.concatenate((x[3:], udot))
+        # M is diagonal (generate_numeric checks it): dividing gives the bits of a general
+        # solve, np.linalg.solve(M, f), at a fifth of its cost.
+        f, diagonal = num.forcing(q, u, r_of_t(t), p), num.mass_diagonal(p)
+        return np.concatenate((x[3:], [fj / mj for fj, mj in zip(f, diagonal)]))
 
     return rhs
 

@@ -313,6 +313,9 @@ class NumericModel:
     * ``lengths(q, r, p)`` → list of 4 spring lengths (NumPy; arrays broadcast)
     * ``energy(q, qdot, p)`` → T + U with the packaging at rest (NumPy; arrays broadcast)
     * ``stiffness(p)`` → ndarray, shape (3, 3): :func:`stiffness_at_rest`
+    * ``mass_diagonal(p)`` → list of 3 floats, the mass matrix's diagonal (``math`` module):
+      in these coordinates the mass matrix is diagonal and constant, which
+      :func:`generate_numeric` checks, so accelerations are forcing / diagonal
     """
 
     mass_matrix: object
@@ -320,6 +323,7 @@ class NumericModel:
     lengths: object
     energy: object
     stiffness: object
+    mass_diagonal: object
 
 
 @functools.lru_cache(maxsize=None)
@@ -331,6 +335,8 @@ def generate_numeric():
     NumericModel
     """
     der = derive()
+    if not der.mass_matrix.is_diagonal() or der.mass_matrix.has(*Q):
+        raise ValueError("the dual-axis mass matrix is no longer diagonal and constant")
     at_rest = dict.fromkeys(R, 0)  # stationary packaging: f = g = θ = 0 and all their derivatives
     ell = [to_plain(lj) for lj in der.ell]
     return NumericModel(
@@ -339,6 +345,7 @@ def generate_numeric():
         lengths=sm.lambdify([Q, R, P], ell, cse=True),
         energy=sm.lambdify([Q, QDOT, P], to_plain(der.T + der.U).xreplace(at_rest), cse=True),
         stiffness=sm.lambdify([P], stiffness_at_rest()),
+        mass_diagonal=sm.lambdify([P], list(to_plain(der.mass_matrix).diagonal()), modules="math"),
     )
 
 
@@ -349,4 +356,5 @@ NUMERIC_NAMESPACES = {
     "lengths": "numpy",
     "energy": "numpy",
     "stiffness": "numpy",
+    "mass_diagonal": "math",
 }
