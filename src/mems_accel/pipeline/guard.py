@@ -266,13 +266,23 @@ def check_pdf(pdf, margins_cm=PAGE_MARGINS_CM):
     return found + outside_block(all_glyphs, sizes, margins_cm) + overprinted(all_glyphs)
 
 
-def check(pdf=None, html=None):
-    """Raise :class:`GuardError` listing every finding in the PDF (bytes) and HTML (text)."""
+def findings(pdf=None, html=None):
+    """Every finding in the PDF (bytes) and the HTML (text)."""
     found = []
     if pdf is not None:
         found += check_pdf(pdf)
     if html is not None:
         found += text_findings(html_text(html), "HTML")
+    return found
+
+
+def check(pdf=None, html=None):
+    """Raise :class:`GuardError` listing every finding in the PDF (bytes) and HTML (text)."""
+    raise_if(findings(pdf, html))
+
+
+def raise_if(found):
+    """Raise :class:`GuardError` listing `found`, if it holds any finding."""
     if found:
         shown = "\n".join(f"  {f}" for f in found[:60])
         more = f"\n  ... and {len(found) - 60} more" if len(found) > 60 else ""

@@ -30,11 +30,13 @@ Command line::
 """
 
 import argparse
+import multiprocessing
 import os
 import re
 import subprocess
 import sys
 import tempfile
+from concurrent.futures import ProcessPoolExecutor
 from dataclasses import dataclass, field
 from pathlib import Path
 
@@ -340,12 +342,18 @@ def build(
     text = Path(source).read_text()
     declared = None if results is None else frozenset(Path(r).resolve() for r in results)
     resolver = Resolver(declared=declared)
-    pdf_bytes = render_pdf(resolve(text, "typst", resolver), template, bibliography)
-    page = html_page(
-        resolve(text, "html", resolver), css, (*REPORT_HTML, *_citeproc(bibliography)), where=html
-    )
+    html_markdown = resolve(text, "html", resolver)
+    options = (*REPORT_HTML, *_citeproc(bibliography))
+    # The HTML and its guard are made in a second process while this one makes and checks the
+    # PDF (the larger part).  The fork does no Typst: a fork of a process whose Typst has
+    # started its threads cannot run Typst.
+    with ProcessPoolExecutor(1, mp_context=multiprocessing.get_context("fork")) as pool:
+        html_job = pool.submit(_checked_html, html_markdown, css, options, html)
+        pdf_bytes = render_pdf(resolve(text, "typst", resolver), template, bibliography)
+        pdf_found = guard.findings(pdf=pdf_bytes)
+        page, html_found = html_job.result()
     try:
-        guard.check(pdf=pdf_bytes, html=page)
+        guard.raise_if(pdf_found + html_found)
     except guard.GuardError as err:
         if guarded:
             raise ReportError(str(err)) from None
@@ -353,6 +361,11 @@ def build(
     atomic_write(pdf, pdf_bytes)
     atomic_write(html, page)
     write_captions(text, resolver, captions)
+
+
+def _checked_html(markdown, css, options, html):
+    page = html_page(markdown, css, options, where=html)
+    return page, guard.findings(html=page)
 
 
 def write_captions(text, resolver, captions):
