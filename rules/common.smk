@@ -51,6 +51,9 @@ def source(path):
     return str(paths.relative_if_inside(CHECKOUT / path))
 
 
+deps.CACHE = Path(".snakemake") / "mems_accel" / "imports"
+
+
 def code(*modules):
     """The package files that the checkout files `modules` import, directly or not."""
     return [source(p) for p in deps.closure([CHECKOUT / m for m in modules], SRC)]

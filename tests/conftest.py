@@ -9,6 +9,7 @@ Each is built once per session, only when a collected test asks for it, in the b
 from the moment the tests are collected; the tests that need no build run first.
 """
 
+import json
 import os
 import re
 import shutil
@@ -162,7 +163,11 @@ def checkout_state(root=ROOT):
 
 
 _BUILDS = {}  # key -> thread building it, then its Build
-BUILD_FIXTURES = ("tiny_build", "full_build")
+BUILD_FIXTURES = ("tiny_build", "full_build", "edited_each")
+# What each waits for before it starts: one build at a time beside the tests (two builds and
+# the tests on two cores left a core idle at the end, when only the tests that need the builds
+# were left); the edits need the tiny build.
+_AFTER = {"full_build": "tiny_build", "edited_each": "tiny_build"}
 
 
 def _tiny(base):
@@ -192,17 +197,29 @@ def _full(base):
     return build
 
 
-_MAKERS = {"tiny_build": _tiny, "full_build": _full}
+def _edited_each(base):
+    """tests/edit_each.py on the tiny build, in a process of its own; what it found."""
+    result = base / "edited-each.json"
+    proc = run([sys.executable, str(Path(__file__).with_name("edit_each.py")),
+                str(_shared("tiny_build").root), str(base), str(result)])  # fmt: skip
+    assert proc.returncode == 0, proc.stderr[-4000:]
+    return json.loads(result.read_text())
+
+
+_MAKERS = {"tiny_build": _tiny, "full_build": _full, "edited_each": _edited_each}
 
 
 class _Background(threading.Thread):
-    """A shared build started as soon as the tests are collected, while other tests run."""
+    """A shared build made while other tests run, once the build `after` (if any) is done."""
 
-    def __init__(self, make, base):
+    def __init__(self, make, base, after=None):
         super().__init__(daemon=True)
-        self.make, self.base, self.build, self.error = make, base, None, None
+        self.make, self.base, self.after = make, base, after
+        self.build, self.error = None, None
 
     def run(self):
+        if self.after is not None:
+            self.after.join()
         try:
             self.build = self.make(self.base)
         except BaseException as err:  # reported by the fixture that waits for it
@@ -214,22 +231,27 @@ def pytest_collection_modifyitems(session, config, items):
     """Run the tests that need no shared build first, and start the builds that are needed."""
 
     def needs(item):
-        return [f for f in BUILD_FIXTURES if f in getattr(item, "fixturenames", ())]
+        wanted = {f for f in BUILD_FIXTURES if f in getattr(item, "fixturenames", ())}
+        return wanted | {_AFTER[f] for f in wanted if f in _AFTER}
 
     items.sort(key=lambda item: bool(needs(item)))  # stable: file order within each group
     base = config._tmp_path_factory.mktemp("shared-builds")
-    for name in sorted({f for item in items for f in needs(item)}):
-        _BUILDS[name] = _Background(_MAKERS[name], base / name)
+    for name in [f for f in BUILD_FIXTURES if any(f in needs(item) for item in items)]:
+        _BUILDS[name] = _Background(_MAKERS[name], base / name, after=_BUILDS.get(_AFTER.get(name)))
         _BUILDS[name].base.mkdir()
         _BUILDS[name].start()
 
 
-def _shared(name):
+def _waited(name):
     thread = _BUILDS[name]
     thread.join()
     if thread.error is not None:
         raise thread.error
-    build = thread.build
+    return thread.build
+
+
+def _shared(name):
+    build = _waited(name)
     assert build.proc.returncode == 0, f"the build in {build.root} failed:\n{build.output[-4000:]}"
     return build
 
@@ -242,6 +264,11 @@ def tiny_build():
 @pytest.fixture(scope="session")
 def full_build():
     return _shared("full_build")
+
+
+@pytest.fixture(scope="session")
+def edited_each():
+    return _waited("edited_each")
 
 
 @dataclass

@@ -4,14 +4,15 @@ Builds use the tiny configuration (``.test/config.yaml``) through the shared ``t
 fixture; the real configuration is built once, by ``full_build`` (test_figures.py).
 """
 
-import os
+import hashlib
 import re
 import shutil
 from pathlib import Path
 
 import pytest
 
-from conftest import ROOT, TINY, ForkedSnakemake, scheduled, workflow
+import edit_each
+from conftest import ROOT, scheduled, workflow
 from mems_accel.pipeline import deps, manifest, paths
 from mems_accel.pipeline.steps import STEPS
 
@@ -113,37 +114,6 @@ def test_snakemake_report_bundles_every_figure_with_its_caption(tiny_build):
 # --- dependencies computed from the imports ---------------------------------------------------
 
 
-def _package_files():
-    return sorted(
-        p for p in (ROOT / paths.PACKAGE).rglob("*") if p.is_file() and "__pycache__" not in p.parts
-    )
-
-
-def _expected_steps(module):
-    """The notebook steps (and other rules) whose code closure holds `module`."""
-    src = ROOT / "src"
-    runner = deps.closure([NOTEBOOK_RUNNER], src)
-    steps = {
-        name
-        for name, step in STEPS.items()
-        if module in deps.closure([ROOT / step.notebook, NOTEBOOK_RUNNER], src)
-    }
-    rules = {
-        "report": deps.closure([ROOT / paths.PACKAGE / "pipeline" / "report.py"], src),
-        "sweep_point": deps.closure([ROOT / paths.PACKAGE / "pipeline" / "sweep_point.py"], src),
-        "rulegraph": deps.closure(
-            [
-                ROOT / "Snakefile",
-                *(ROOT / "rules").glob("*.smk"),
-                ROOT / paths.PACKAGE / "figures" / "dag.py",
-            ],
-            src,
-        ),
-    }
-    assert set(runner) <= set(rules["report"]) | set(runner)
-    return steps | {rule for rule, files in rules.items() if module in files}
-
-
 def test_hand_written_import_edges():
     """A few edges written out by hand, so the computed graph does not only agree with itself."""
     src, pkg = ROOT / "src", ROOT / paths.PACKAGE
@@ -189,57 +159,31 @@ def test_the_build_recorded_every_file_of_each_steps_import_graph(tiny_build):
         assert {p for p in recorded if ROOT / "src" in p.parents} == closure, name
 
 
-def _downstream(rules, dot):
-    """`rules` and every rule that uses their outputs, from the rule graph."""
-    from mems_accel.figures import dag
-
-    nodes, edges = dag.parse(dot)
-    found = set(rules)
-    for _ in nodes:
-        found |= {nodes[b] for a, b in edges if nodes[a] in found}
-    return found
-
-
-def _edit_each(modules, base, tiny):
-    """Edit each of `modules` in turn in a copy of the checkout; the rules wrongly scheduled."""
-    checkout = manifest.project_copy(base / "checkout", ROOT)
-    build = base / "build"
-    shutil.copytree(tiny, build, symlinks=True)
-    snakemake = ForkedSnakemake(build)
-    # mtime only: the copy's source paths differ from those the tiny build recorded.
-    args = ["-s", str(checkout / "Snakefile"), "--configfile", str(TINY), "--cores", "1",
-            "--rerun-triggers", "mtime"]  # fmt: skip
-    assert snakemake("--touch", *args)[0] == 0
-    code, dot = snakemake("--rulegraph", *args)
-    dot = dot[dot.index("digraph") :]
-    wrong = {}
-    for module in modules:
-        copy = checkout / module.relative_to(ROOT)
-        original, stat = copy.read_bytes(), copy.stat()
-        edit = b"\n/* edited */\n" if copy.suffix == ".css" else b"\n# edited\n"
-        copy.write_bytes(original + edit)
-        try:
-            code, out = snakemake("--dry-run", *args)
-        finally:  # as it was, mtime included, so it does not count as edited next time
-            copy.write_bytes(original)
-            os.utime(copy, ns=(stat.st_atime_ns, stat.st_mtime_ns))
-        assert code == 0, out[-3000:]
-        want = _downstream(_expected_steps(module), dot)
-        if (got := scheduled(out) - {"all"}) != want - {"all"}:
-            wrong[module.relative_to(ROOT).as_posix()] = {"want": sorted(want), "got": sorted(got)}
-    return wrong
-
-
 @pytest.mark.slow
-def test_editing_each_package_file_reruns_exactly_the_steps_that_import_it(tiny_build, tmp_path):
+def test_editing_each_package_file_reruns_exactly_the_steps_that_import_it(edited_each):
     """Each file of the package, edited in turn, reruns the steps that import it and what uses
-    their results, nothing else.  Two copies share the files, one per core."""
-    from concurrent.futures import ThreadPoolExecutor
+    their results, nothing else (tests/edit_each.py, run beside the other tests)."""
+    assert edited_each["checked"] == len(edit_each.package_files())
+    assert not edited_each["wrong"], edited_each["wrong"]
 
-    files = _package_files()
-    halves = [files[0::2], files[1::2]]
-    with ThreadPoolExecutor(2) as pool:
-        results = pool.map(lambda i: _edit_each(halves[i], tmp_path / f"copy{i}", tiny_build.root),
-                           range(2))  # fmt: skip
-        wrong = {k: v for result in results for k, v in result.items()}
-    assert not wrong, wrong
+
+def test_the_import_cache_follows_the_text_of_each_file(tmp_path, monkeypatch):
+    """A build keeps each file's imports by the SHA-256 of its text: an edit is a new entry."""
+    src = tmp_path / "src"
+    shutil.copytree(ROOT / "src" / "mems_accel", src / "mems_accel")
+    monkeypatch.setattr(deps, "CACHE", tmp_path / "cache")
+    noise, dual_axis = src / "mems_accel" / "noise.py", src / "mems_accel" / "dual_axis.py"
+    deps._scan.cache_clear()
+    before = deps.closure([noise], src)
+    entries = set((tmp_path / "cache").glob("*.json"))
+    deps._scan.cache_clear()
+    assert deps.closure([noise], src) == before  # read back from the cache
+    assert dual_axis.resolve() not in before
+    noise.write_text(noise.read_text() + "\nfrom mems_accel import dual_axis  # noqa\n")
+    deps._scan.cache_clear()
+    after = deps.closure([noise], src)
+    assert dual_axis.resolve() in after
+    digest = hashlib.sha256(noise.read_bytes()).hexdigest()
+    assert (tmp_path / "cache" / f"{digest}.json") not in entries
+    assert (tmp_path / "cache" / f"{digest}.json").is_file()
+    deps._scan.cache_clear()

@@ -9,8 +9,12 @@ dependency the moment it is written.
 
 import ast
 import functools
+import hashlib
+import json
 import re
 from pathlib import Path
+
+from mems_accel.pipeline.results import atomic_write
 
 PACKAGE = "mems_accel"
 # An import line in a Snakefile or rule file, which are not Python that `ast` can read.
@@ -28,16 +32,33 @@ def module_file(src, name):
     return None
 
 
+# Where a build keeps what each source text imports, by the text's SHA-256: parsing the
+# package's syntax trees was a third of every parse of the workflow.  Set by the Snakefile.
+CACHE = None
+
+
 @functools.lru_cache(maxsize=None)
 def _scan(path):
     """What the Python source `path` imports and opens, from one walk of its syntax tree.
 
     Returns the dotted names of the mems_accel modules (or module attributes) it imports, and
-    the files it names beside itself with ``Path(__file__).with_name("...")``.
+    the names of the files it opens beside itself with ``Path(__file__).with_name("...")``.
     """
     path = Path(path)
+    text = path.read_bytes()
+    stored = None if CACHE is None else Path(CACHE) / f"{hashlib.sha256(text).hexdigest()}.json"
+    if stored is not None and stored.is_file():
+        names, data = json.loads(stored.read_text())
+    else:
+        names, data = _walk(text, path)
+        if stored is not None:
+            atomic_write(stored, json.dumps([names, data]))
+    return frozenset(names), frozenset(path.with_name(n) for n in data)
+
+
+def _walk(text, path):
     names, data = set(), set()
-    for node in ast.walk(ast.parse(path.read_text(), filename=str(path))):
+    for node in ast.walk(ast.parse(text, filename=str(path))):
         if isinstance(node, ast.Import):
             names |= {a.name for a in node.names if a.name.split(".")[0] == PACKAGE}
         elif isinstance(node, ast.ImportFrom) and node.level == 0 and node.module:
@@ -51,8 +72,8 @@ def _scan(path):
             and isinstance(node.args[0], ast.Constant)
             and isinstance(node.args[0].value, str)
         ):
-            data.add(path.with_name(node.args[0].value))
-    return frozenset(names), frozenset(data)
+            data.add(node.args[0].value)
+    return sorted(names), sorted(data)
 
 
 def _with_packages(name):

@@ -41,18 +41,27 @@ VARIABLE = "MEMS_ACCEL_WARM"  # the template's socket, set for the jobs of a bui
 PRELOAD = (
     "numpy",
     "scipy.integrate",
+    "scipy.interpolate",
     "scipy.linalg",
     "scipy.optimize",
+    "scipy.signal",
     "scipy.special",
     "sympy",
     "matplotlib.pyplot",
+    "matplotlib_inline.backend_inline",
     "PIL.Image",
+    "grandalf.layouts",
     "yaml",
     "jsonschema",
     "nbformat",
     "jupytext",
     "IPython.core.interactiveshell",
-    "pdfminer.high_level",
+    "IPython.display",
+    "pypandoc",
+    "typst",
+    "pdfminer.pdfinterp",
+    "pdfminer.converter",
+    "concurrent.futures.process",
 )
 _HEADER = struct.Struct("!I")
 _STREAMS = (0, 1, 2)

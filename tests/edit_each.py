@@ -1,0 +1,112 @@
+"""Edit each file of the package in turn and see which rules a dry run of the tiny build schedules.
+
+    python tests/edit_each.py TINY_BUILD FOLDER RESULT_JSON
+
+The expectation is each file's importers, from the import graph, and every rule that uses
+their results, from the rule graph.  The shared fixture ``edited_each`` (conftest.py) runs this
+in a process of its own as soon as the tiny build is there, beside the other tests: its dry
+runs are forks of one process that has imported Snakemake, and a fork is only safe from a
+process that runs no threads.  Two workers, one per core, take half of the files each.
+Writes ``{"checked": N, "wrong": {file: {"want": [...], "got": [...]}}}``.
+"""
+
+import json
+import multiprocessing
+import os
+import shutil
+import sys
+from concurrent.futures import ProcessPoolExecutor
+from pathlib import Path
+
+from conftest import ROOT, TINY, ForkedSnakemake, scheduled
+from mems_accel.pipeline import deps, manifest, paths
+from mems_accel.pipeline.steps import STEPS
+
+NOTEBOOK_RUNNER = ROOT / paths.PACKAGE / "pipeline" / "notebook.py"
+
+
+def package_files():
+    return sorted(
+        p for p in (ROOT / paths.PACKAGE).rglob("*") if p.is_file() and "__pycache__" not in p.parts
+    )
+
+
+def expected_steps(module):
+    """The notebook steps (and other rules) whose code closure holds `module`."""
+    src = ROOT / "src"
+    runner = deps.closure([NOTEBOOK_RUNNER], src)
+    steps = {
+        name
+        for name, step in STEPS.items()
+        if module in deps.closure([ROOT / step.notebook, NOTEBOOK_RUNNER], src)
+    }
+    rules = {
+        "report": deps.closure([ROOT / paths.PACKAGE / "pipeline" / "report.py"], src),
+        "sweep_point": deps.closure([ROOT / paths.PACKAGE / "pipeline" / "sweep_point.py"], src),
+        "rulegraph": deps.closure(
+            [
+                ROOT / "Snakefile",
+                *(ROOT / "rules").glob("*.smk"),
+                ROOT / paths.PACKAGE / "figures" / "dag.py",
+            ],
+            src,
+        ),
+    }
+    assert set(runner) <= set(rules["report"]) | set(runner)
+    return steps | {rule for rule, files in rules.items() if module in files}
+
+
+def downstream(rules, dot):
+    """`rules` and every rule that uses their outputs, from the rule graph."""
+    from mems_accel.figures import dag
+
+    nodes, edges = dag.parse(dot)
+    found = set(rules)
+    for _ in nodes:
+        found |= {nodes[b] for a, b in edges if nodes[a] in found}
+    return found
+
+
+def edit_each(modules, base, tiny):
+    """Edit each of `modules` in turn in a copy of the checkout; the rules wrongly scheduled."""
+    checkout = manifest.project_copy(base / "checkout", ROOT)
+    build = base / "build"
+    shutil.copytree(tiny, build, symlinks=True)
+    snakemake = ForkedSnakemake(build)
+    # mtime only: the copy's source paths differ from those the tiny build recorded.
+    args = ["-s", str(checkout / "Snakefile"), "--configfile", str(TINY), "--cores", "1",
+            "--rerun-triggers", "mtime"]  # fmt: skip
+    assert snakemake("--touch", *args)[0] == 0
+    code, dot = snakemake("--rulegraph", *args)
+    dot = dot[dot.index("digraph") :]
+    wrong = {}
+    for module in modules:
+        copy = checkout / module.relative_to(ROOT)
+        original, stat = copy.read_bytes(), copy.stat()
+        edit = b"\n/* edited */\n" if copy.suffix == ".css" else b"\n# edited\n"
+        copy.write_bytes(original + edit)
+        try:
+            code, out = snakemake("--dry-run", *args)
+        finally:  # as it was, mtime included, so it does not count as edited next time
+            copy.write_bytes(original)
+            os.utime(copy, ns=(stat.st_atime_ns, stat.st_mtime_ns))
+        assert code == 0, out[-3000:]
+        want = downstream(expected_steps(module), dot)
+        if (got := scheduled(out) - {"all"}) != want - {"all"}:
+            wrong[module.relative_to(ROOT).as_posix()] = {"want": sorted(want), "got": sorted(got)}
+    return wrong
+
+
+def main(tiny, base, result):
+    files = package_files()
+    halves = [files[0::2], files[1::2]]
+    with ProcessPoolExecutor(2, mp_context=multiprocessing.get_context("fork")) as pool:
+        parts = pool.map(
+            edit_each, halves, [Path(base) / "copy0", Path(base) / "copy1"], [tiny] * 2
+        )
+        wrong = {k: v for part in parts for k, v in part.items()}
+    Path(result).write_text(json.dumps({"checked": len(files), "wrong": wrong}))
+
+
+if __name__ == "__main__":
+    main(Path(sys.argv[1]), Path(sys.argv[2]), Path(sys.argv[3]))
