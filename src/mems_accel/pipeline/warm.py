@@ -44,7 +44,6 @@ PRELOAD = (
     "scipy.interpolate",
     "scipy.linalg",
     "scipy.optimize",
-    "scipy.signal",
     "scipy.special",
     "sympy",
     "matplotlib.pyplot",
