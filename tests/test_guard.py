@@ -111,3 +111,20 @@ def test_the_guard_knows_the_template_margins():
     template = (ROOT / "paper" / "template.typ").read_text()
     x, y = re.search(r"margin: \(x: ([\d.]+)cm, y: ([\d.]+)cm\)", template).groups()
     assert (float(x), float(y)) == guard.PAGE_MARGINS_CM
+
+
+def test_pages_read_in_parallel_give_the_same_findings(tmp_path):
+    import multiprocessing
+    from concurrent.futures import ProcessPoolExecutor
+
+    body = (
+        "Some $x$ leaked here: a \\$ sign.\n#pagebreak()\n"
+        "#place(dx: 1cm, dy: 1cm)[Hello]\n#place(dx: 1.1cm, dy: 1.05cm)[World]\n#pagebreak()\n"
+        "#place(dx: -2cm, dy: 1cm)[margin]\n#pagebreak()\nA clean last page.\n"
+    )
+    document = pdf(body, tmp_path)
+    serial = guard.check_pdf(document)
+    with ProcessPoolExecutor(2, mp_context=multiprocessing.get_context("fork")) as pool:
+        parallel = guard.check_pdf(document, executor=pool)
+    assert parallel == serial
+    assert {f.where for f in serial} == {"PDF page 1", "PDF page 2", "PDF page 3"}

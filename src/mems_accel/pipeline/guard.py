@@ -154,11 +154,13 @@ def html_text(page):
     return htmlmod.unescape("".join(parser.parts))
 
 
-def glyphs(pdf):
+def glyphs(pdf, pages=None):
     """Every glyph of the PDF (bytes), page by page in content order; and the page sizes.
 
-    The pages are interpreted without pdfminer's layout analysis (grouping glyphs into lines
-    and boxes), which the checks do not use and which took a fifth of the time.
+    With `pages` (a set of page numbers, from 1), only those pages' glyphs; the sizes are
+    those of every page.  The pages are interpreted without pdfminer's layout analysis
+    (grouping glyphs into lines and boxes), which the checks do not use and which took a fifth
+    of the time.
     """
     from pdfminer.converter import PDFPageAggregator
     from pdfminer.layout import LTChar
@@ -177,11 +179,21 @@ def glyphs(pdf):
     device = PDFPageAggregator(resources, laparams=None)
     interpreter = PDFPageInterpreter(resources, device)
     for n, page in enumerate(PDFPage.get_pages(io.BytesIO(pdf)), start=1):
-        interpreter.process_page(page)
-        layout = device.get_result()
-        sizes.append((layout.width, layout.height))
-        walk(layout, n)
+        x0, y0, x1, y1 = page.mediabox
+        sizes.append((x1 - x0, y1 - y0))
+        if pages is None or n in pages:
+            interpreter.process_page(page)
+            walk(device.get_result(), n)
     return found, sizes
+
+
+def glyphs_in_parallel(pdf, executor, parts=2):
+    """:func:`glyphs` with the pages shared among `parts` calls on `executor` (processes)."""
+    _, sizes = glyphs(pdf, pages=set())
+    shares = [set(range(1 + i, len(sizes) + 1, parts)) for i in range(parts)]
+    found = [g for job in [executor.submit(glyphs, pdf, share) for share in shares]
+             for g in job.result()[0]]  # fmt: skip
+    return sorted(found, key=lambda g: g.page), sizes  # stable: content order within a page
 
 
 def page_text(page_glyphs):
@@ -256,9 +268,12 @@ def _unique(findings):
     return list(dict.fromkeys(findings))
 
 
-def check_pdf(pdf, margins_cm=PAGE_MARGINS_CM):
-    """Every finding in the PDF (bytes): its text, then its layout."""
-    all_glyphs, sizes = glyphs(pdf)
+def check_pdf(pdf, margins_cm=PAGE_MARGINS_CM, executor=None):
+    """Every finding in the PDF (bytes): its text, then its layout.
+
+    With `executor` (a process pool), the pages are read in parallel.
+    """
+    all_glyphs, sizes = glyphs(pdf) if executor is None else glyphs_in_parallel(pdf, executor)
     found = []
     for n in range(1, len(sizes) + 1):
         text = page_text([g for g in all_glyphs if g.page == n])

@@ -344,13 +344,13 @@ def build(
     resolver = Resolver(declared=declared)
     html_markdown = resolve(text, "html", resolver)
     options = (*REPORT_HTML, *_citeproc(bibliography))
-    # The HTML and its guard are made in a second process while this one makes and checks the
-    # PDF (the larger part).  The fork does no Typst: a fork of a process whose Typst has
+    # Two forked workers make and check the HTML, then read the PDF's pages, half each, while
+    # this process makes the PDF.  The forks do no Typst: a fork of a process whose Typst has
     # started its threads cannot run Typst.
-    with ProcessPoolExecutor(1, mp_context=multiprocessing.get_context("fork")) as pool:
+    with ProcessPoolExecutor(2, mp_context=multiprocessing.get_context("fork")) as pool:
         html_job = pool.submit(_checked_html, html_markdown, css, options, html)
         pdf_bytes = render_pdf(resolve(text, "typst", resolver), template, bibliography)
-        pdf_found = guard.findings(pdf=pdf_bytes)
+        pdf_found = guard.check_pdf(pdf_bytes, executor=pool)
         page, html_found = html_job.result()
     try:
         guard.raise_if(pdf_found + html_found)
