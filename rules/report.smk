@@ -52,6 +52,8 @@ rule rulegraph:
         str(paths.RESULTS / "workflow" / "rulegraph.dot"),
     log:
         "logs/rulegraph.log",
+    # First of all: its Snakemake needs no warm template, so it runs while the template starts.
+    priority: 10
     shell:
         "python -m snakemake -s {input.snakefile} --rulegraph --nolock --quiet all 2> >(tee {log} >&2)"
         " | python -m mems_accel.pipeline.warm mems_accel.figures.dag > {output}"

@@ -228,7 +228,9 @@ def damping_rate():
 def turning_packaging(springs=(7, 9, 11, 13)):
     """Source §4: a turn θ(t) with f = g = 0 leaves every spring at its rest length at q = 0."""
     rest = h / sm.sqrt(2) - d
-    at_q0 = [lj.subs(dict.fromkeys(Q, 0)) for lj in lengths()]
-    unstretched = all(sm.trigsimp(sm.expand(lj**2 - rest**2)) == 0 for lj in at_q0)
+    at_q0 = [lj.xreplace(dict.fromkeys(Q, 0)) for lj in lengths()]
+    # ℓⱼ² − ℓ₀² is a polynomial in sin θ and cos θ: with sin²θ = 1 − cos²θ it expands to 0.
+    pythagoras = {sm.sin(theta) ** 2: 1 - sm.cos(theta) ** 2}
+    unstretched = all(sm.expand(sm.expand(lj**2 - rest**2).subs(pythagoras)) == 0 for lj in at_q0)
     K = _hessian(potential(list(springs)), Q, SOURCE_DEVICE)
     return {"passed": bool(unstretched and np.allclose(K[:2, 2], 0, atol=1e-12 * max(springs)))}
