@@ -26,5 +26,5 @@ rule sweep_point:
         spec=json.dumps(config["sweep"], sort_keys=True),
     shell:
         "python -m mems_accel.pipeline.warm mems_accel.pipeline.sweep_point"
-        " --k {wildcards.k} --c {wildcards.c} --F {wildcards.F} --spec {params.spec:q} --numeric {input.numeric} --out {output}"
-        " 2> >(tee {log} >&2)"
+        " --k {wildcards.k} --c {wildcards.c} --F {wildcards.F} --spec {params.spec:q}"
+        " --numeric {input.numeric} --out {output} 2> >(tee {log} >&2)"

@@ -1,12 +1,16 @@
-"""Shared test helpers and fixtures: the checkout, workflow runs, and the two shared builds.
+"""Shared test helpers and fixtures: the checkout, workflow runs, and the shared builds.
 
 * ``tiny_build``: the tiny configuration (``.test/config.yaml``) built with this checkout's
   Snakefile into a folder of its own (``--directory``), as a user builds their own config.
 * ``full_build``: a clean copy of the project built offline with the real configuration;
   its figures and PDF must match the committed checksum manifest byte for byte.
 
-Each is built once per session, only when a collected test asks for it, in the background
-from the moment the tests are collected; the tests that need no build run first.
+* ``edited_each``: what ``tests/edit_each.py`` found editing each package file in turn and
+  dry-running the tiny build.
+
+Each is made once per session, only when a collected test asks for it, in the background
+while the other tests run (the real build and the edits after the tiny build); the tests that
+need none of them run first.
 """
 
 import json

@@ -133,14 +133,14 @@ def _run(source, params, inputs, outputs, timeout):
     try:
         shell.run(nb, timeout)
     except shell.CellFailed:
-        opened.recording = False
         failed = paths.LOGS / "notebooks" / f"{Path(source).stem}.failed.ipynb"
         failed.parent.mkdir(parents=True, exist_ok=True)
         nbformat.write(nb, failed)
         raise NotebookFailed(
             _failure(source, nb) + f"\n  executed notebook kept at {failed}"
         ) from None
-    opened.recording = False
+    finally:
+        opened.recording = False
     return nb, opened.paths
 
 

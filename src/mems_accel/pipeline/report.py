@@ -368,6 +368,9 @@ def _checked_html(markdown, css, options, html):
     return page, guard.findings(html=page)
 
 
+CAPTION_BREAK = "CAPTIONBREAKMARK"  # a word no caption holds
+
+
 def write_captions(text, resolver, captions):
     """Each figure's caption as reStructuredText, for Snakemake's report (``--report``).
 
@@ -389,9 +392,6 @@ def write_captions(text, resolver, captions):
         raise ReportError("a figure caption did not convert on its own; it holds the break marker")
     for path, part in zip(captions, parts):
         atomic_write(path, part.strip("\n") + "\n")
-
-
-CAPTION_BREAK = "CAPTIONBREAKMARK"  # a word no caption holds
 
 
 def main(argv=None):
