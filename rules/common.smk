@@ -5,6 +5,7 @@ import fcntl
 import json
 import os
 import sys
+import threading
 from pathlib import Path
 
 from snakemake.exceptions import WorkflowError
@@ -135,6 +136,15 @@ NOTEBOOK_SHELL = (
 )
 
 
+def _local_warm_jobs():
+    """How many jobs of this run start through mems_accel.pipeline.warm on this machine (a
+    cluster's jobs run elsewhere)."""
+    return sum(
+        warm.__name__ in (job.rule.shellcmd or "") and workflow.is_local(job.rule)
+        for job in workflow.dag.needrun_jobs()
+    )
+
+
 _BUILD_LOCK = []  # holds the open lock file for the life of the build
 _FORK_SERVER = []  # the fork server process of this build
 
@@ -152,8 +162,9 @@ onstart:
             f"another build is running in {Path.cwd()} (it holds {lock_path})"
         ) from None
     _BUILD_LOCK.append(handle)
-    # None when warm starts are off (MEMS_ACCEL_WARM=off) or impossible here: jobs start cold.
-    fork_server = warm.start_for_build()
+    # None when warm starts are off (MEMS_ACCEL_WARM=off), impossible here, or when too few
+    # jobs run here to repay the fork server: jobs start cold.
+    fork_server = warm.start_for_build(jobs=_local_warm_jobs())
     if fork_server is not None:
         _FORK_SERVER.append(fork_server)
 
@@ -161,6 +172,11 @@ onstart:
 def _stop_fork_server():
     while _FORK_SERVER:
         _FORK_SERVER.pop().stop()
+    # Snakemake's job rate limiter leaves a timer thread (not a daemon) of up to a second after
+    # its last round of scheduling, and the interpreter waits for it before it exits.
+    for thread in threading.enumerate():
+        if isinstance(thread, threading.Timer):
+            thread.cancel()
 
 
 onsuccess:

@@ -189,15 +189,27 @@ def test_off_linux_or_switched_off_a_build_starts_no_fork_server(
     assert len(said) == 1 and warm.COLD in said[0] and why in said[0], said
 
 
+@pytest.mark.parametrize("jobs", [0, 1, warm.MIN_JOBS - 1])
+def test_a_build_with_too_few_jobs_starts_no_fork_server(monkeypatch, capsys, jobs):
+    monkeypatch.setattr(sys, "platform", "linux")
+    monkeypatch.setattr(warm, "ForkServer", lambda: pytest.fail("a fork server was started"))
+    monkeypatch.delenv(warm.VARIABLE, raising=False)
+    assert warm.start_for_build(jobs=jobs) is None
+    assert warm.VARIABLE not in os.environ
+    said = capsys.readouterr().err.splitlines()
+    assert len(said) == 1 and f"every job {warm.COLD}: only {jobs} jobs" in said[0], said
+
+
 def test_on_linux_a_build_starts_its_fork_server_and_names_its_socket(monkeypatch, capsys):
     class Started:
         path = "/where/the/socket/is"
 
     monkeypatch.setattr(sys, "platform", "linux")
     monkeypatch.setattr(warm, "ForkServer", Started)
-    monkeypatch.setenv(warm.VARIABLE, "/a/stale/socket")
-    assert isinstance(warm.start_for_build(), Started)
-    assert os.environ[warm.VARIABLE] == Started.path
+    for jobs in (None, warm.MIN_JOBS, 10 * warm.MIN_JOBS):  # None: the count is not known
+        monkeypatch.setenv(warm.VARIABLE, "/a/stale/socket")
+        assert isinstance(warm.start_for_build(jobs=jobs), Started)
+        assert os.environ[warm.VARIABLE] == Started.path
     assert capsys.readouterr().err == ""
 
 

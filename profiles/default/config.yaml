@@ -6,3 +6,7 @@ printshellcmds: false
 # takes a lock of its own instead, which the system releases when the build dies
 # (rules/common.smk, onstart).
 nolock: true
+# Jobs are picked in the order of their priorities (mems_accel.pipeline.steps.priority).
+# Snakemake's default, an ILP solved at every round of scheduling, costs its own process more
+# for a choice that the priorities already make on a few cores.
+scheduler: greedy

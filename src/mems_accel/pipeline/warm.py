@@ -70,6 +70,10 @@ PRELOAD = (
     "pdfminer.converter",
     "concurrent.futures.process",
 )
+# The fork server imports all of PRELOAD (about 3 CPU-seconds) before its first fork, while a
+# job started cold imports only its own libraries: for one or two jobs, as an edit of one
+# config key or one notebook runs, cold is the faster (paper/benchmarks.md, "History").
+MIN_JOBS = 4
 _HEADER = struct.Struct("!I")
 _STREAMS = (0, 1, 2)
 
@@ -258,10 +262,13 @@ def _run_module(module, argv):
 # --- the build's side --------------------------------------------------------------------------
 
 
-def start_for_build():
-    """The fork server of a build, its socket named in VARIABLE for the jobs; None (said in one
-    line on standard error) when they are to start cold."""
+def start_for_build(jobs=None):
+    """The fork server of a build that runs `jobs` jobs through this module (None: unknown),
+    its socket named in VARIABLE for the jobs; None (said in one line on standard error) when
+    they are to start cold."""
     why = unavailable(os.environ.get(VARIABLE, ""))
+    if why is None and jobs is not None and jobs < MIN_JOBS:
+        why = f"only {jobs} jobs to run here, fewer than the {MIN_JOBS} that repay its imports"
     if why is not None:
         print(f"every job {COLD}: {why}", file=sys.stderr, flush=True)
         return None
