@@ -171,8 +171,13 @@ def _kill(pid, signum):
 
 def _compile_caches():
     """Fill the caches every notebook job would fill again: nbformat compiles its JSON schema
-    validator on the first cell it makes."""
+    validator on the first cell it makes, pypandoc asks pandoc its version, and Matplotlib
+    reads the backends' entry points when the inline backend is chosen (together about a
+    tenth of an empty notebook's run)."""
     importlib.import_module("nbformat.v4").new_code_cell()
+    importlib.import_module("pypandoc").get_pandoc_version()
+    backends = importlib.import_module("matplotlib.backends")
+    backends.backend_registry.is_valid_backend("module://matplotlib_inline.backend_inline")
 
 
 def serve(path, parent):
