@@ -13,7 +13,7 @@ import pytest
 import yaml
 
 from conftest import ROOT, TINY, check_against, leftovers, run, scheduled, workflow
-from mems_accel.pipeline import manifest, paths
+from mems_accel.pipeline import manifest, paths, warm
 from mems_accel.pipeline.steps import STEPS
 
 
@@ -148,6 +148,8 @@ def test_a_deleted_intermediate_result_is_left_to_an_explicit_target(committed_t
     proc = workflow(root, str(numeric.relative_to(root)))
     assert proc.returncode == 0 and numeric.is_file(), proc.stderr[-3000:]
     assert scheduled(proc) == {"dual_axis_derivation"}
+    # One job: no fork server for it (warm.MIN_JOBS), and the build says so once.
+    assert proc.stderr.count(f"every job {warm.COLD}: this build runs 1 job here") == 1
     assert scheduled(workflow(root, "--dry-run")) == set()  # the same bytes: nothing follows
     assert changed_tracked(root) == ""
 

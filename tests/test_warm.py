@@ -197,7 +197,7 @@ def test_a_build_with_too_few_jobs_starts_no_fork_server(monkeypatch, capsys, jo
     assert warm.start_for_build(jobs=jobs) is None
     assert warm.VARIABLE not in os.environ
     said = capsys.readouterr().err.splitlines()
-    assert len(said) == 1 and f"every job {warm.COLD}: only {jobs} jobs" in said[0], said
+    assert len(said) == 1 and f"every job {warm.COLD}: this build runs {jobs} job" in said[0], said
 
 
 def test_on_linux_a_build_starts_its_fork_server_and_names_its_socket(monkeypatch, capsys):

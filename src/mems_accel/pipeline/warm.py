@@ -273,7 +273,8 @@ def start_for_build(jobs=None):
     they are to start cold."""
     why = unavailable(os.environ.get(VARIABLE, ""))
     if why is None and jobs is not None and jobs < MIN_JOBS:
-        why = f"only {jobs} jobs to run here, fewer than the {MIN_JOBS} that repay its imports"
+        plural = "" if jobs == 1 else "s"
+        why = f"this build runs {jobs} job{plural} here, fewer than the {MIN_JOBS} that repay it"
     if why is not None:
         print(f"every job {COLD}: {why}", file=sys.stderr, flush=True)
         return None
