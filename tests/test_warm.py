@@ -193,9 +193,9 @@ def test_off_linux_or_switched_off_a_build_starts_no_fork_server(
 def test_a_build_with_too_few_jobs_starts_no_fork_server(monkeypatch, capsys, jobs):
     monkeypatch.setattr(sys, "platform", "linux")
     monkeypatch.setattr(warm, "ForkServer", lambda: pytest.fail("a fork server was started"))
-    monkeypatch.delenv(warm.VARIABLE, raising=False)
+    monkeypatch.setenv(warm.VARIABLE, "/an/enclosing/builds/socket")
     assert warm.start_for_build(jobs=jobs) is None
-    assert warm.VARIABLE not in os.environ
+    assert warm.VARIABLE not in os.environ  # its jobs do not fork from another build's server
     said = capsys.readouterr().err.splitlines()
     assert len(said) == 1 and f"every job {warm.COLD}: this build runs {jobs} job" in said[0], said
 

@@ -275,6 +275,8 @@ def start_for_build(jobs=None):
     if why is None and jobs is not None and jobs < MIN_JOBS:
         plural = "" if jobs == 1 else "s"
         why = f"this build runs {jobs} job{plural} here, fewer than the {MIN_JOBS} that repay it"
+        # A socket inherited from an enclosing build is not this build's: its jobs start cold.
+        os.environ.pop(VARIABLE, None)
     if why is not None:
         print(f"every job {COLD}: {why}", file=sys.stderr, flush=True)
         return None
