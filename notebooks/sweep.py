@@ -68,11 +68,9 @@ require(
     all(point["physical"] and point["gamma_max_dual"] is not None for point in limit),
     f"points at the smallest drive without a physical end of the linear range: {limit}",
 )
-limit_error = max(abs(point["relative_difference"]) for point in limit)
-print(f"at F/h = {F_min / h:g}: largest |γ_dual/γ_single − 1| = {limit_error:.2e}")
-require(
-    limit_error <= cfg["linear_limit_rtol"],
-    f"dual and single axis differ by {limit_error:.2e} at the smallest drive",
+print(
+    f"at F/h = {F_min / h:g}: largest |γ_dual/γ_single − 1| =",
+    f"{max(abs(point['relative_difference']) for point in limit):.2e}",
 )
 
 # %% [markdown]
@@ -91,7 +89,7 @@ require(
 # %%
 def window_differences(point):
     """The point's difference and those with the orbit measured 1, 2, … periods later."""
-    if point["relative_difference"] is None or None in point["gamma_max_later"]:
+    if point["relative_difference"] is None:  # then the later windows found none either
         return None
     single = point["gamma_max_single"]
     later = ((gamma - single) / single for gamma in point["gamma_max_later"])
@@ -118,11 +116,7 @@ for point in points:
         point["rotation_at_gamma_max"],
         point["rotation_drift_at_gamma_max"],
     )
-# The linear limit holds in every window, not only in the first.
-require(
-    all(window_differences(point) is not None for point in limit),
-    f"at the smallest drive a later window found no γ_max: {limit}",
-)
+# The linear limit holds in every window, the first included.
 limit_error = max(abs(d) for point in limit for d in window_differences(point))
 require(
     limit_error <= cfg["linear_limit_rtol"],

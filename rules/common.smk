@@ -172,8 +172,11 @@ onstart:
 def _stop_fork_server():
     while _FORK_SERVER:
         _FORK_SERVER.pop().stop()
-    # Snakemake's job rate limiter leaves a timer thread (not a daemon) of up to a second after
-    # its last round of scheduling, and the interpreter waits for it before it exits.
+
+
+def _cancel_pending_timers():
+    """Snakemake's job rate limiter leaves a timer thread (not a daemon) of up to a second
+    after its last round of scheduling, and the interpreter waits for it before it exits."""
     for thread in threading.enumerate():
         if isinstance(thread, threading.Timer):
             thread.cancel()
@@ -181,7 +184,9 @@ def _stop_fork_server():
 
 onsuccess:
     _stop_fork_server()
+    _cancel_pending_timers()
 
 
 onerror:
     _stop_fork_server()
+    _cancel_pending_timers()

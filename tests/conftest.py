@@ -310,7 +310,7 @@ def pytest_sessionfinish(session):
         thread.join()
 
 
-@functools.cache  # once per process; the lock makes it once per session
+@functools.cache  # per process; threads asking at once may both ask Shared, whose lock builds once
 def _made(name):
     return Shared(name, _SESSION["folder"], _MAKERS[name]).get()
 

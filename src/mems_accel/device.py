@@ -126,7 +126,7 @@ class DualAxisDevice:
         return parameters(self.k, self.m, self.h, self.d, self.c)
 
 
-SOURCE_DEVICE = DualAxisDevice()  # the source report's device, the default of every function
+SOURCE_DEVICE = DualAxisDevice()  # the source report's device: the default where one is optional
 
 
 def geometry(q, r, h, d):

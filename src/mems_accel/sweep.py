@@ -279,13 +279,6 @@ def _at_gamma_max(found):
     return next(s for g, s in found.solves if g == found.gamma_max)
 
 
-def _swing(found, omega_t, F, h):
-    """The orbit's radius relative to the packaging at γ_max, R/h = ratio·(γ/ω_t)²·F/h [1]."""
-    if found.gamma_max is None:
-        return None
-    return _at_gamma_max(found).ratio * (found.gamma_max / omega_t) ** 2 * F / h
-
-
 def run_point(device=None, F=None, spec=None, *old, **keywords):
     """Everything the sweep records for one grid point: the device (its k [N/m] and c [N s/m]
     the point's) revolving at the amplitude `F` [m], as for :func:`orbit_ratio`.
@@ -326,6 +319,7 @@ def run_point(device=None, F=None, spec=None, *old, **keywords):
         "rotation_at_gamma_max": None if at_max is None else at_max.max_rotation,
         "rotation_drift_at_gamma_max": None if at_max is None else at_max.rotation_drift,
         "gamma_max_later": later,
-        "swing_over_h": _swing(found, omega_t, F, h),
+        # the orbit's radius relative to the packaging at γ_max, R/h = ratio·(γ/ω_t)²·F/h
+        "swing_over_h": None if at_max is None else at_max.ratio * (g_dual / omega_t) ** 2 * F / h,
         "solves": [{"gamma": g, **s._asdict()} for g, s in found.solves],
     }
