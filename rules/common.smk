@@ -2,6 +2,7 @@
 # sources in the checkout, its code from the import graph, its inputs and outputs in the
 # build folder.
 import fcntl
+import functools
 import json
 import os
 import sys
@@ -53,7 +54,12 @@ record_build(config, CHECKOUT)
 
 def source(path):
     """A file of the checkout, relative to the build folder when inside it (so it can move)."""
-    return str(paths.relative_if_inside(CHECKOUT / path))
+    return _source(str(path), os.getcwd())
+
+
+@functools.cache  # the steps' closures share most files: each resolved once per parse
+def _source(path, folder):
+    return str(paths.relative_if_inside(CHECKOUT / path, folder))
 
 
 deps.CACHE = Path(".snakemake") / "mems_accel" / "imports"

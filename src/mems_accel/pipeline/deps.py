@@ -156,12 +156,13 @@ def closure(files, src):
             }
             todo |= _direct(src, names)
         else:
-            todo |= _direct(src, _scan(f.resolve())[0])
-            if src / PACKAGE in f.resolve().parents:
-                todo.add(f.resolve())  # the module a rule runs is code of the rule
+            f = f.resolve()
+            todo |= _direct(src, _scan(f)[0])
+            if src / PACKAGE in f.parents:
+                todo.add(f)  # the module a rule runs is code of the rule
     seen = set()
-    while todo:
-        path = todo.pop().resolve()
+    while todo:  # every path in it lies under the resolved `src`: resolved already
+        path = todo.pop()
         if path in seen:
             continue
         seen.add(path)
