@@ -9,12 +9,19 @@ from scipy.integrate import solve_ivp
 
 from conftest import ROOT, TINY, sweep_folder, workflow
 from mems_accel import device, dual_axis, linearity, sweep
+from mems_accel.packaging import PackagingMotion
 from mems_accel.pipeline import config, paths
+from mems_accel.records import Tolerances
 
 _CONFIG = config.load(ROOT / paths.CONFIG, config.load_schema(ROOT / paths.SCHEMA))
 SPEC, GEOMETRY = _CONFIG["sweep"], {g: _CONFIG["device"][g] for g in ("m", "h", "d")}
 K, C = 10.0, 3.0  # the source report's springs; the damping of the issue's broken-down point
-OMEGA_T, LAM = math.sqrt(2 * K / 1.0), C / 1.0
+OMEGA_T, LAM = math.sqrt(2 * K / GEOMETRY["m"]), C / GEOMETRY["m"]
+
+
+def _device(k=K, c=C):
+    """The grid point's device: springs `k`, damping `c`, the config's geometry."""
+    return device.DualAxisDevice(k=k, c=c, **GEOMETRY)
 
 
 def _linear_ratio(gamma):
@@ -25,7 +32,7 @@ def _linear_ratio(gamma):
 @pytest.mark.parametrize("gamma_over_omega_t", [0.3, 0.8, 1.2])
 def test_orbit_ratio_tends_to_the_linear_one_at_second_order_in_the_drive(gamma_over_omega_t):
     gamma = gamma_over_omega_t * OMEGA_T
-    solves = {F: sweep.orbit_ratio(gamma, K, C, F, SPEC) for F in (1e-4, 1e-3)}
+    solves = {F: sweep.orbit_ratio(gamma, _device(), F, SPEC) for F in (1e-4, 1e-3)}
     ratio = {F: s.ratio for F, s in solves.items()}
     # Forces odd in q, so ratio(F) = ratio(0) + b F² + O(F⁴): extrapolate to F = 0.
     extrapolated = (100 * ratio[1e-4] - ratio[1e-3]) / 99
@@ -38,7 +45,7 @@ def test_orbit_ratio_tends_to_the_linear_one_at_second_order_in_the_drive(gamma_
 @pytest.mark.slow
 def test_gamma_max_tends_to_the_single_axis_value_as_the_drive_vanishes():
     single = float(linearity.gamma_max_exact(OMEGA_T, LAM, SPEC["E"]))
-    found = {F: sweep.gamma_max(K, C, F, SPEC) for F in (1e-3, 0.1)}
+    found = {F: sweep.gamma_max(_device(), F, SPEC) for F in (1e-3, 0.1)}
     error = {F: abs(r.gamma_max / single - 1) for F, r in found.items()}
     # Stated tolerance of the linear limit; the bisection alone resolves γ to xtol·ω_t.
     assert SPEC["xtol"] * OMEGA_T / single < SPEC["linear_limit_rtol"]
@@ -49,7 +56,7 @@ def test_gamma_max_tends_to_the_single_axis_value_as_the_drive_vanishes():
 
 @pytest.mark.slow
 def test_a_broken_down_gamma_max_is_flagged_and_the_vertices_confirm_it():
-    found = sweep.gamma_max(K, C, 1.0, SPEC)
+    found = sweep.gamma_max(_device(), 1.0, SPEC)
     assert not found.physical
     gamma, solve = min(found.solves, key=lambda s: abs(s[0] - found.gamma_max))
     assert solve.broken_down
@@ -58,27 +65,23 @@ def test_a_broken_down_gamma_max_is_flagged_and_the_vertices_confirm_it():
     t_end = max(SPEC["settle_periods"] * period, SPEC["settle_decay"] / LAM) + period
     q0, qdot0 = sweep._linear_orbit(omega_t, LAM, gamma, 1.0)
     run = dual_axis.simulate(
-        "revolving",
+        PackagingMotion("revolving", gamma, 1.0),
         np.linspace(0, t_end, SPEC["n_t"]),
-        q0=q0,
-        qdot0=qdot0,
-        gamma=gamma,
-        k=K,
-        c=C,
-        F=1.0,
-        rtol=SPEC["rtol"],
-        atol=SPEC["atol"],
+        dual_axis.InitialState(q0, qdot0),
+        device=_device(),
+        tolerances=Tolerances(SPEC["rtol"], SPEC["atol"]),
     )
+    h, d = GEOMETRY["h"], GEOMETRY["d"]
     reach = max(
-        np.max(np.abs(dual_axis.vertices_at(run.q[:, i], (0.0, 0.0, 0.0))[0]))
+        np.max(np.abs(dual_axis.vertices_at(run.q[:, i], (0.0, 0.0, 0.0), h=h, d=d)[0]))
         for i in range(run.t.size)
     )
-    assert reach > device.H / 2  # a corner of the proof mass is beyond the packaging wall
+    assert reach > h / 2  # a corner of the proof mass is beyond the packaging wall
 
 
 @pytest.mark.slow
 def test_every_solve_is_recorded_once_with_its_flag_and_the_swing_is_the_orbits():
-    point = sweep.run_point(K, 1.0, 1e-3, SPEC, **GEOMETRY)
+    point = sweep.run_point(_device(c=1.0), 1e-3, SPEC)
     assert point["physical"] and point["F_over_h"] == 1e-3
     assert len(point["solves"]) >= SPEC["n_scan"] // 2
     fields = {"gamma", "ratio", "broken_down", "max_rotation", "rotation_drift"}
@@ -87,7 +90,7 @@ def test_every_solve_is_recorded_once_with_its_flag_and_the_swing_is_the_orbits(
     assert len(set(gammas)) == len(gammas)  # no frequency solved twice
     # The swing at γ_max from a solve of its own: R/h = ratio (γ/ω_t)² F/h, the ratio being
     # R ω_t²/(γ² F); at the end of the range the ratio is 1 ± E.
-    again = sweep.orbit_ratio(point["gamma_max_dual"], K, 1.0, 1e-3, SPEC, **GEOMETRY)
+    again = sweep.orbit_ratio(point["gamma_max_dual"], _device(c=1.0), 1e-3, SPEC)
     swing = again.ratio * (point["gamma_max_dual"] / point["omega_t"]) ** 2 * 1e-3
     assert point["swing_over_h"] == pytest.approx(swing / GEOMETRY["h"], rel=1e-9)
     assert abs(again.ratio - 1) == pytest.approx(SPEC["E"], abs=1e-3)
@@ -108,7 +111,7 @@ def test_the_later_windows_estimate_is_a_search_with_the_orbits_measured_later()
     """The sweep estimates γ_max for each later measurement window from one longer run at
     γ_max; a whole search with every orbit measured that much later is the reference.  At a
     drive where the window moves γ_max by about 1 %, the two agree to a fifth of that move."""
-    point = device.DualAxisDevice(k=K, c=3.0, **GEOMETRY)
+    point = _device()
     spec = {**SPEC, "window_delays": 1}  # one whole search is the reference: seconds each
     found = sweep._search(point, 1e-2, spec, 0)
     estimates = sweep._later(found, point, 1e-2, spec)
@@ -124,7 +127,7 @@ def test_the_rotation_grows_as_the_square_of_a_small_drive():
     order in the translations (the rotation has no linear stiffness): q₃ ∝ F² as F → 0, its
     largest value and its change over the measured period alike."""
     gamma = 0.8 * OMEGA_T
-    small, large = (sweep.orbit_ratio(gamma, K, C, F, SPEC) for F in (1e-4, 1e-3))
+    small, large = (sweep.orbit_ratio(gamma, _device(), F, SPEC) for F in (1e-4, 1e-3))
     assert small.max_rotation > 0 and small.rotation_drift > 0
     assert large.max_rotation / small.max_rotation == pytest.approx(100, rel=0.02)
     assert large.rotation_drift / small.rotation_drift == pytest.approx(100, rel=0.02)
@@ -134,12 +137,12 @@ def test_the_rotation_fields_match_an_independent_solve_of_the_same_orbit():
     """The hand-written Newton–Euler right-hand side, integrated by solve_ivp with dense
     output (no sampling, no interpolation), from the same linear-orbit start."""
     gamma, F = 0.6 * OMEGA_T, 0.01
-    solve = sweep.orbit_ratio(gamma, K, C, F, SPEC)
+    solve = sweep.orbit_ratio(gamma, _device(), F, SPEC)
     period = 2 * math.pi / gamma
     settle = max(SPEC["settle_periods"] * period, SPEC["settle_decay"] / LAM)
     rhs = dual_axis.make_rhs("revolving", gamma, backend="numpy", F=F)
     q0, qdot0 = sweep._linear_orbit(OMEGA_T, LAM, gamma, F)
-    p = device.DualAxisDevice(k=K, c=C, **GEOMETRY).p
+    p = _device().p
     sol = solve_ivp(
         rhs,
         (0, settle + period),
@@ -188,7 +191,7 @@ def test_a_point_outside_the_band_at_the_scan_start_is_a_flagged_result():
     linear = 1 / math.sqrt((1 - x**2) ** 2 + (2 * zeta * x) ** 2)
     assert abs(linear - 1) > SPEC["E"]  # the premise, independent of the sweep's code
     for F in SPEC["large"]["F"]:
-        point = sweep.run_point(k, c, F, SPEC)
+        point = sweep.run_point(_device(k, c), F, SPEC)
         assert point["outside_at_scan_min"] is True, F
         assert point["gamma_max_dual"] is None and point["relative_difference"] is None
         assert point["gamma_max_upper_bound"] == pytest.approx(x * omega_t, rel=1e-12)
@@ -200,7 +203,7 @@ def test_a_point_outside_the_band_at_the_scan_start_is_a_flagged_result():
 
 
 def test_a_point_inside_the_band_at_the_scan_start_is_not_flagged():
-    point = sweep.run_point(K, C, 1e-3, {**SPEC, "n_scan": 3, "scan_max": 0.3})
+    point = sweep.run_point(_device(), 1e-3, {**SPEC, "n_scan": 3, "scan_max": 0.3})
     assert point["outside_at_scan_min"] is False and point["gamma_max_upper_bound"] is None
 
 

@@ -248,13 +248,13 @@ def gamma_max(device=None, F=None, spec=None, *old, **keywords):
 def _search(device, F, spec, delay):
     """The :class:`GammaMax` of :func:`gamma_max`, each orbit measured `delay` periods later."""
     omega_t, E = translational_frequency(device.k, device.m), spec["E"]
-    solves, solved = [], {}
+    solved = {}  # γ → its solve, in the order solved
 
     def excess(gamma):
         # Brent's method starts from the bracket's ends, which the scan has solved already.
+        gamma = float(gamma)
         if gamma not in solved:
             solved[gamma] = _orbit(gamma, device, F, spec, delay)
-            solves.append((float(gamma), solved[gamma]))
         return abs(solved[gamma].ratio - 1) - E
 
     scan = omega_t * np.linspace(spec["scan_min"], spec["scan_max"], spec["n_scan"])
@@ -262,14 +262,14 @@ def _search(device, F, spec, delay):
     for gamma in scan:
         if excess(gamma) > 0:
             if previous is None:  # γ_max is below the scan: a bound, not a bracket
-                physical = not solves[0][1].broken_down
-                return GammaMax(None, physical, tuple(solves), upper_bound=float(gamma))
+                physical = not solved[float(gamma)].broken_down
+                return GammaMax(None, physical, tuple(solved.items()), upper_bound=float(gamma))
             root = brentq(excess, previous, gamma, xtol=spec["xtol"] * omega_t)
             excess(root)  # the breakdown flag at γ_max itself
-            physical = not any(s.broken_down for g, s in solves if g <= root)
-            return GammaMax(float(root), physical, tuple(solves))
+            physical = not any(s.broken_down for g, s in solved.items() if g <= root)
+            return GammaMax(float(root), physical, tuple(solved.items()))
         previous = gamma
-    return GammaMax(None, not any(s.broken_down for _, s in solves), tuple(solves))
+    return GammaMax(None, not any(s.broken_down for s in solved.values()), tuple(solved.items()))
 
 
 def _at_gamma_max(found):
