@@ -161,7 +161,7 @@ def closure(files, src):
             if src / PACKAGE in f.parents:
                 todo.add(f)  # the module a rule runs is code of the rule
     seen = set()
-    while todo:  # every path in it lies under the resolved `src`: resolved already
+    while todo:  # each path was built from the resolved `src` (the package holds no symlinks)
         path = todo.pop()
         if path in seen:
             continue
