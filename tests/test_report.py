@@ -1,6 +1,7 @@
 """Report assembly: placeholders resolve from results, anything missing fails loudly."""
 
 import json
+import re
 
 import pytest
 
@@ -103,6 +104,25 @@ def test_math_pandoc_cannot_convert_is_an_error(results):
     text = report.resolve("{{eq:nb.bad}}", "typst", resolver)
     with pytest.raises(pandoc.RenderError, match="Could not convert TeX math"):
         pandoc.run(["-f", "markdown", "-t", "typst"], text)
+
+
+@pytest.mark.parametrize("target", ["typst", "html"])
+def test_signs_of_numbers_are_minus_signs_and_math_is_left_alone(results, target):
+    resolver, tmp = results
+    number = "-2.46 % ($\\zeta = -0.5$), (0.05, -0.1)"
+    table = "| a | b |\n|---:|---:|\n| -1 | x-1 |"
+    (tmp / "results" / "nb" / "numbers.json").write_text(json.dumps({"d": number}))
+    (tmp / "results" / "nb" / "tables.json").write_text(json.dumps({"t": table}))
+    text = report.resolve("Found {{num:nb.d}}.\n\n{{tab:nb.t}}\n", target, resolver)
+    assert "Found \u22122.46 % ($\\zeta = -0.5$), (0.05, \u22120.1)." in text
+    assert "|---:|---:|\n| \u22121 | x-1 |" in text
+
+
+def test_punctuation_is_held_to_the_inline_math_beside_it():
+    page = pandoc.html_page("at ($x$, $y$) and $z$ here.\n", ROOT / "paper" / "report.css")
+    held = re.findall(r'<span style="white-space: nowrap">(.*?)</span>', page, re.S)
+    assert [re.sub(r"<math.*?</math>", "M", h, flags=re.S) for h in held] == ["(M,", "M)"]
+    assert re.search(r"and\s*<math", page)  # math with spaces either side can still break
 
 
 def test_html_that_would_load_from_the_network_is_refused():

@@ -87,6 +87,11 @@ def test_html_loads_nothing_from_the_network(html):
     assert "<math" in html  # MathML, rendered by the browser itself
 
 
+def test_no_line_breaks_between_inline_math_and_its_punctuation(html):
+    assert not re.findall(r'(?<!nowrap">)[(\[]<math display="inline"', html)
+    assert 'white-space: nowrap">(<math display="inline"' in html
+
+
 def test_every_figure_is_embedded_and_numbered(html):
     figures = re.findall(r"<figure[^>]*>.*?</figure>", html, re.S)
     source = (ROOT / "paper" / "report.md").read_text()

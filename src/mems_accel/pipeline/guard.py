@@ -66,6 +66,8 @@ TEXT_RULES = {
     "spelled-out Greek letter": re.compile(r"\b(?:%s)(?:_?\d+)?\b" % "|".join(GREEK)),
     "code identifier": re.compile(r"\b[A-Za-z][A-Za-z0-9]*_[A-Za-z0-9_]+\b"),
     "dotted code path": re.compile(r"\b[a-z_][a-z0-9_]*\.[a-z_][a-z0-9_]*(?:\(|\.[a-z_])"),
+    # A number's sign is a minus sign (U+2212), as typeset math sets it.
+    "hyphen as minus sign": re.compile(r"(?:^|(?<=[\s(\[=,;:/]))-(?=\.?\d)", re.M),
 }
 # Marks placed over or beside a base glyph by design (accents, primes).
 ACCENTS = set("˙¨ˆ˜¯´`'′″‴^~.·\u0307\u0308\u0302\u0303\u0304\u20d7→")

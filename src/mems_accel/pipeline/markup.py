@@ -22,10 +22,22 @@ LEFTOVER = re.compile(r"\{\{[^}]*\}\}")
 # A word as subscript (max, opt, res, cm): set upright, as a label rather than a product.
 WORD_SUBSCRIPT = re.compile(r"_\{([A-Za-z]{3,}|cm|eq)\}")
 REF_KINDS = {"fig": "fig", "tab": "tbl", "sec": "sec"}  # {{ref:KIND.ID}} -> anchor prefix
+# A hyphen-minus as a number's sign ("-2.46 %"), or inline math, which sets its own signs.
+SIGN_OR_MATH = re.compile(r"(\$[^$]*\$)|(?<![\w.\-–—])-(?=\.?\d)")
+MINUS = "\u2212"
 
 
 class ReportError(pandoc.RenderError):
     """The report cannot be built as asked; the message says what is missing."""
+
+
+def minus_signs(text):
+    """`text` with every sign of a number outside math set as a minus sign, not a hyphen.
+
+    Typst makes most of them minus signs itself, but not one that pandoc escapes as the start
+    of a line, and the HTML would keep them all as hyphens: the values are written with
+    Python's ``-`` (the ``:+`` formats of the notebooks)."""
+    return SIGN_OR_MATH.sub(lambda m: m[1] or MINUS, text)
 
 
 @dataclass(frozen=True)

@@ -14,6 +14,15 @@ REMOTE = re.compile(
 )
 
 
+# Inline math with the punctuation on either side of it.  A browser may break a line on either
+# side of inline math whatever the character there (CSS Text 3, §5.1), so "(" would end a
+# line and "," or ")" start one; a span that does not wrap holds them together.
+PUNCTUATED_MATH = re.compile(
+    r"(?P<before>[(\[“‘]*)(?P<math><math display=\"inline\".*?</math>)(?P<after>[)\],.;:?!”’]*)",
+    re.S,
+)
+
+
 class RenderError(RuntimeError):
     """Pandoc failed or warned, or a page would load a resource from the network."""
 
@@ -47,7 +56,13 @@ def html_page(markdown, css, options=(), resource_dir=None, where="the HTML"):
     _offline(markdown, where)  # before pandoc, which would try to fetch it
     page = run(args, markdown, cwd=resource_dir)
     _offline(page, where)
-    return page
+    return PUNCTUATED_MATH.sub(_unbroken, page)
+
+
+def _unbroken(m):
+    if not (m["before"] or m["after"]):
+        return m[0]
+    return f'<span style="white-space: nowrap">{m[0]}</span>'
 
 
 def _offline(text, where):

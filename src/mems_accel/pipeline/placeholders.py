@@ -39,6 +39,7 @@ from mems_accel.pipeline.markup import (
     TABLE_CAPTION,
     WORD_SUBSCRIPT,
     ReportError,
+    minus_signs,
     number_items,
 )
 from mems_accel.pipeline.results import read_json
@@ -175,4 +176,4 @@ def inline(p, labels, resolver):
         )
     if kind == "eq":
         return "$" + _latex(resolver.lookup("eq", notebook, key)) + "$"
-    return str(resolver.lookup(kind, notebook, key))
+    return minus_signs(str(resolver.lookup(kind, notebook, key)))
