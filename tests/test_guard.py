@@ -52,14 +52,18 @@ def test_a_clean_page_has_no_finding(tmp_path):
         ("the difference found there, -12.6 %, is", "hyphen as minus sign"),
         ("at (0.05, -0.1, 0.3)", "hyphen as minus sign"),
         ("-2.46 % at the start of a line", "hyphen as minus sign"),
+        ("the largest | q3 | of the mass", "bars set as relations"),
     ],
 )
 def test_each_text_rule_catches_its_leak(text, kind):
     assert kind in {f.kind for f in guard.text_findings(text, "test")}
 
 
-def test_hyphens_that_are_not_signs_and_minus_signs_pass():
-    text = "A dual-axis model, 2026-12-20, x-1, 1e-05, pages 3-4 and the difference \u22122.46 %."
+def test_hyphens_that_are_not_signs_minus_signs_and_tight_bars_pass():
+    text = (
+        "A dual-axis model, 2026-12-20, x-1, 1e-05, pages 3-4 and the difference \u22122.46 %;"
+        " the largest |q3|, and |R q \u2212 q| \u2264 2|q|."
+    )
     assert guard.text_findings(text, "test") == []
 
 

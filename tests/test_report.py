@@ -118,6 +118,14 @@ def test_signs_of_numbers_are_minus_signs_and_math_is_left_alone(results, target
     assert "|---:|---:|\n| \u22121 | x-1 |" in text
 
 
+def test_bars_reach_typst_as_fences_and_the_html_as_written(results):
+    resolver, tmp = results
+    text = r"$|q_3|$, $\lvert H\rvert\,\omega_0^2$, $|a - b| \le 2|b|$, $\left|x\right|$, $\|v\|$"
+    typst = pandoc.run(["-f", "markdown", "-t", "typst"], report.resolve(text, "typst", resolver))
+    assert typst.count("lr(|") == 5 and "\\|" not in typst
+    assert report.resolve(text, "html", resolver) == text + "\n"
+
+
 def test_punctuation_is_held_to_the_inline_math_beside_it():
     page = pandoc.html_page("at ($x$, $y$) and $z$ here.\n", ROOT / "paper" / "report.css")
     held = re.findall(r'<span style="white-space: nowrap">(.*?)</span>', page, re.S)

@@ -68,6 +68,8 @@ TEXT_RULES = {
     "dotted code path": re.compile(r"\b[a-z_][a-z0-9_]*\.[a-z_][a-z0-9_]*(?:\(|\.[a-z_])"),
     # A number's sign is a minus sign (U+2212), as typeset math sets it.
     "hyphen as minus sign": re.compile(r"(?:^|(?<=[\s(\[=,;:/]))-(?=\.?\d)", re.M),
+    # Absolute-value bars spaced apart from what they enclose, as relations are: "| q |".
+    "bars set as relations": re.compile(r"\|\s\S[^|\n]{0,30}?\s\|"),
 }
 # Marks placed over or beside a base glyph by design (accents, primes).
 ACCENTS = set("˙¨ˆ˜¯´`'′″‴^~.·\u0307\u0308\u0302\u0303\u0304\u20d7→")

@@ -25,6 +25,10 @@ REF_KINDS = {"fig": "fig", "tab": "tbl", "sec": "sec"}  # {{ref:KIND.ID}} -> anc
 # A hyphen-minus as a number's sign ("-2.46 %"), or inline math, which sets its own signs.
 SIGN_OR_MATH = re.compile(r"(\$[^$]*\$)|(?<![\w.\-–—])-(?=\.?\d)")
 MINUS = "\u2212"
+INLINE_OR_DISPLAY_MATH = re.compile(r"\$\$.*?\$\$|\$[^$]+\$", re.S)
+# A pair of bars, |x| or \lvert x\rvert, that is not \left|x\right| already (nor a norm's \|).
+_BAR = r"(?<!\\left)(?<!\\right)(?:(?<!\\)\||\\[lr]?vert\b\s*)"
+BAR_PAIR = re.compile(_BAR + r"([^|$]+?)" + _BAR)
 
 
 class ReportError(pandoc.RenderError):
@@ -38,6 +42,14 @@ def minus_signs(text):
     of a line, and the HTML would keep them all as hyphens: the values are written with
     Python's ``-`` (the ``:+`` formats of the notebooks)."""
     return SIGN_OR_MATH.sub(lambda m: m[1] or MINUS, text)
+
+
+def fenced_bars(text):
+    """`text` with each bar pair |x| (or \\lvert x\\rvert) in its math written \\left|x\\right|.
+
+    Pandoc hands a lone bar to Typst as the symbol ``\\|``, which Typst spaces as a relation
+    ("| q₃ |"); a pair of fences, ``lr(|q₃|)``, is set tight as an absolute value."""
+    return INLINE_OR_DISPLAY_MATH.sub(lambda m: BAR_PAIR.sub(r"\\left|\1\\right|", m[0]), text)
 
 
 @dataclass(frozen=True)

@@ -39,6 +39,7 @@ from mems_accel.pipeline.markup import (
     TABLE_CAPTION,
     WORD_SUBSCRIPT,
     ReportError,
+    fenced_bars,
     minus_signs,
     number_items,
 )
@@ -147,6 +148,8 @@ def resolve(text, target, resolver=None):
         else:
             out.append(line)
     resolved = WORD_SUBSCRIPT.sub(r"_{\\mathrm{\1}}", "\n".join(out) + "\n")
+    if target == "typst":
+        resolved = fenced_bars(resolved)
     if leftover := LEFTOVER.findall(resolved):
         raise ReportError(f"unresolved placeholders: {sorted(set(leftover))}")
     return resolved
