@@ -53,6 +53,7 @@ def test_a_clean_page_has_no_finding(tmp_path):
         ("at (0.05, -0.1, 0.3)", "hyphen as minus sign"),
         ("-2.46 % at the start of a line", "hyphen as minus sign"),
         ("the largest | q3 | of the mass", "bars set as relations"),
+        ("as in Table\n2, the", "reference broken across lines"),
     ],
 )
 def test_each_text_rule_catches_its_leak(text, kind):

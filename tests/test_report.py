@@ -62,18 +62,19 @@ def test_placeholders_resolve_as_links_and_items_are_numbered(results):
     (tmp / "results" / "nb" / "tables.json").write_text(json.dumps({"t": "| a |\n|--:|\n| 1 |"}))
     text = SOURCE.replace("{fig}", "figures/workflow_graph.png")
     out = report.resolve(text, "typst", resolver)
-    # Numbers follow the order of the labels; every reference links to its anchor.
+    # Numbers follow the order of the labels; every reference links to its anchor, and is
+    # one name that no line breaks (a no-break space).
     assert (
-        "Intro [(1)](#eq-nb-eom), [Figure 1](#fig-one), [Table 1](#tbl-t) and "
-        "[Section 1.1](#sec-later)."
+        "Intro [(1)](#eq-nb-eom), [Figure\u00a01](#fig-one), [Table\u00a01](#tbl-t) and "
+        "[Section\u00a01.1](#sec-later)."
     ) in out
     assert "::: {#eq-nb-eom}\n$$\\ddot q + q = 0$$\n:::" in out
     assert "Error $3\\times10^{-9}$" in out
     assert r"$\gamma_{\mathrm{max}}$ and a $q_{ij}$" in out  # a word, not two indices, upright
-    assert ": **Table 1.** A table. {#tbl-t}" in out
+    assert ": **Table\u00a01.** A table. {#tbl-t}" in out
     # The provenance comes from the step registry and links to the executed notebook.
     assert (
-        "**Figure 1.** A figure with $\\sqrt{E}$ [`notebooks/workflow_graph.py`]"
+        "**Figure\u00a01.** A figure with $\\sqrt{E}$ [`notebooks/workflow_graph.py`]"
         "(../results/notebooks/workflow_graph.html)"
     ) in out
     assert 'width=50% alt="A figure with √E"}' in out

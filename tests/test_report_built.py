@@ -98,7 +98,7 @@ def test_every_figure_is_embedded_and_numbered(html):
     assert len(figures) == len(re.findall(r"^!\[.*\]\(figures/.*\)\{#fig-", source, re.M)) >= 16
     for n, fig in enumerate(figures, start=1):
         assert 'src="data:image/png;base64,' in fig
-        assert f"Figure {n}." in fig
+        assert f"Figure\u00a0{n}." in fig
         # each caption names the notebook that drew it, linked to its executed HTML
         assert re.search(r'<a href="\.\./results/notebooks/\w+\.html"><code>notebooks/', fig)
 

@@ -71,6 +71,11 @@ TEXT_RULES = {
     # Absolute-value bars spaced apart from what they enclose, as relations are: "| q |".
     "bars set as relations": re.compile(r"\|\s\S[^|\n]{0,30}?\s\|"),
 }
+# Rules that read across the end of a line, on the whole text.
+BREAK_RULES = {
+    # "Table" at the end of one line and its number at the start of the next.
+    "reference broken across lines": re.compile(r"\b(?:Table|Figure|Section) ?\n\d"),
+}
 # Marks placed over or beside a base glyph by design (accents, primes).
 ACCENTS = set("˙¨ˆ˜¯´`'′″‴^~.·\u0307\u0308\u0302\u0303\u0304\u20d7→")
 
@@ -114,14 +119,20 @@ class Glyph:
 
 
 def text_findings(text, where):
-    """Findings of :data:`TEXT_RULES` in `text` (file names and addresses excepted)."""
+    """Findings of :data:`TEXT_RULES` and :data:`BREAK_RULES` in `text` (file names and
+    addresses excepted)."""
     found = []
     for line in text.splitlines():
-        plain = FILE_NAME.sub(" ", line)
-        for kind, rule in TEXT_RULES.items():
-            for m in rule.finditer(plain):
-                found.append(Finding(where, kind, plain[max(0, m.start() - 30) : m.end() + 30]))
-    return found
+        found += _matches(FILE_NAME.sub(" ", line), TEXT_RULES, where)
+    return found + _matches(text, BREAK_RULES, where)
+
+
+def _matches(text, rules, where):
+    return [
+        Finding(where, kind, text[max(0, m.start() - 30) : m.end() + 30])
+        for kind, rule in rules.items()
+        for m in rule.finditer(text)
+    ]
 
 
 class _Text(HTMLParser):

@@ -22,6 +22,7 @@ LEFTOVER = re.compile(r"\{\{[^}]*\}\}")
 # A word as subscript (max, opt, res, cm): set upright, as a label rather than a product.
 WORD_SUBSCRIPT = re.compile(r"_\{([A-Za-z]{3,}|cm|eq)\}")
 REF_KINDS = {"fig": "fig", "tab": "tbl", "sec": "sec"}  # {{ref:KIND.ID}} -> anchor prefix
+NBSP = "\u00a0"  # "Table 8" is one name: no line may break inside it
 # A hyphen-minus as a number's sign ("-2.46 %"), or inline math, which sets its own signs.
 SIGN_OR_MATH = re.compile(r"(\$[^$]*\$)|(?<![\w.\-–—])-(?=\.?\d)")
 MINUS = "\u2212"
@@ -74,7 +75,7 @@ def _section_label(m, counters):
     counters[level - 1] += 1
     ident = next((a[1:] for a in attrs if a.startswith("#sec-")), None)
     number = ".".join(map(str, counters))
-    return (ident, Label(f"Section {number}", ident)) if ident else None
+    return (ident, Label(f"Section{NBSP}{number}", ident)) if ident else None
 
 
 def number_items(lines):
@@ -90,10 +91,10 @@ def number_items(lines):
             labels[f"{m[1]}.{m[2]}"] = Label(f"({count['eq']})", f"eq-{m[1]}-{m[2]}")
         elif m := FIGURE.match(line):
             count["fig"] += 1
-            labels[m["id"]] = Label(f"Figure {count['fig']}", m["id"])
+            labels[m["id"]] = Label(f"Figure{NBSP}{count['fig']}", m["id"])
         elif m := TABLE_CAPTION.match(line):
             count["tbl"] += 1
-            labels[m["id"]] = Label(f"Table {count['tbl']}", m["id"])
+            labels[m["id"]] = Label(f"Table{NBSP}{count['tbl']}", m["id"])
         elif (m := HEADING.match(line)) and (found := _section_label(m, sections)):
             labels[found[0]] = found[1]
     return labels
