@@ -59,11 +59,13 @@ def test_every_figure_has_alt_text_and_every_table_a_caption(html):
         alt = re.search(r'alt="([^"]{20,})"', img)
         assert alt and "\\" not in alt[1] and "$" not in alt[1], img[:200]
     tables = re.findall(r"<table[^>]*>(.*?)</table>", html, re.S)
-    assert tables and all(re.match(r"\s*<caption><strong>Table \d+\.</strong>", t) for t in tables)
+    assert tables and all(
+        re.match(r"\s*<caption><strong>Table\xa0\d+\.</strong>", t) for t in tables
+    )
 
 
 def test_references_are_links_to_their_targets(html):
-    label = r"(Figure \d+|Table \d+|\(\d+\)|Section [\d.]+)"
+    label = r"(Figure\xa0\d+|Table\xa0\d+|\(\d+\)|Section\xa0[\d.]+)"  # a no-break space
     links = re.findall(r'<a href="#((?:fig|tbl|eq|sec)-[^"]+)">' + label + "</a>", html)
     kinds = {target.split("-")[0] for target, _ in links}
     assert {"fig", "tbl", "eq"} <= kinds
