@@ -278,10 +278,15 @@ def test_long_chains_break_between_their_members():
         (r"a $x|y|$ b", r"a $x\vert y\vert$ b"),
         ("f_2 * g", r"f\_2 \* g"),
         ("$x$2", "$x$ 2"),
+        ("a *light* mass, not 2 * 3", r"a *light* mass, not 2 \* 3"),  # our own emphasis
     ],
 )
 def test_markdown_cells(raw, cell):
     assert errata.markdown(raw) == cell
+
+
+def test_a_quote_of_the_source_keeps_its_asterisks():
+    assert errata.markdown("the value *z* here", verbatim=True) == r"the value \*z\* here"
 
 
 # --- the computations, against independent expectations ------------------------------------

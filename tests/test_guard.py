@@ -38,6 +38,7 @@ def test_a_clean_page_has_no_finding(tmp_path):
         ("for $k {1, 25}$ N/m", "dollar sign"),
         (r"(\omega_0, \lambda) = (1, 2.5)", "backslash command"),
         ("I = d**2*m/12", "Markdown emphasis"),
+        ("hard springs or a *light* proof mass", "Markdown emphasis"),
         ("omega_0^2 = 2", "caret"),
         ("lim_{x} r = 0", "TeX subscript"),
         ("so r - 1 -> 0", "ASCII arrow"),

@@ -27,6 +27,7 @@ CLASSES = ("error", "ambiguity", "typo")
 _VALUE = re.compile(r"\[\[(\w+)\]\]")
 _MATH = re.compile(r"(?<!\\)\$(.+?)(?<!\\)\$")  # inline math spans (no display math here)
 _MARKDOWN = re.compile(r"([\\*_\[\]<>|#^~`])")
+_EMPHASIS = re.compile(r"\\\*(\w[^*]*?)\\\*")  # *word*, once escaped
 
 PASSED, FAILED, NOT_CHECKED = "passed", "failed", "not checked"
 STATUSES = (PASSED, FAILED, NOT_CHECKED)
@@ -187,23 +188,27 @@ def _math(latex):
     return " ".join(f"${piece}$" for piece in pieces)
 
 
-def markdown(text):
-    """Markdown with inline math: text outside math escaped, math made safe for a table cell."""
+def markdown(text, verbatim=False):
+    """Markdown with inline math: text outside math escaped, math made safe for a table cell.
+
+    Our own prose keeps its emphasis, ``*word*``; a `verbatim` quote of the source report
+    keeps every character as printed, its asterisks included."""
     out, end = [], 0
     for m in _MATH.finditer(text):
-        out += [_escape(text[end : m.start()]), _math(m[1])]
+        out += [_escape(text[end : m.start()], verbatim), _math(m[1])]
         end = m.end()
-    out.append(_escape(text[end:]))
+    out.append(_escape(text[end:], verbatim))
     return "".join(out)
 
 
-def _escape(text):
+def _escape(text, verbatim):
     # A closing dollar followed by a digit does not close math in pandoc: keep them apart.
-    return _MARKDOWN.sub(r"\\\1", re.sub(r"^(\d)", r" \1", text))
+    escaped = _MARKDOWN.sub(r"\\\1", re.sub(r"^(\d)", r" \1", text))
+    return escaped if verbatim else _EMPHASIS.sub(r"*\1*", escaped)
 
 
 def _prints(e):
-    return _math(e.prints) if e.math else f"“{markdown(e.prints)}”"
+    return _math(e.prints) if e.math else f"“{markdown(e.prints, verbatim=True)}”"
 
 
 # Prose columns left-aligned; relative widths give a narrow class column, the widest check.

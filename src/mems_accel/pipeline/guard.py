@@ -56,7 +56,7 @@ FILE_NAME = re.compile(
 TEXT_RULES = {
     "dollar sign": re.compile(r"\$"),
     "backslash command": re.compile(r"\\[A-Za-z]+"),
-    "Markdown emphasis": re.compile(r"\*\*|__"),
+    "Markdown emphasis": re.compile(r"\*\*|__|(?<![\w*])\*\w(?:[^*\n]{0,40}?\w)?\*(?![\w*])"),
     "caret": re.compile(r"\^"),
     "TeX subscript": re.compile(r"_\{"),
     "ASCII arrow": re.compile(r"->|<-|=>"),
