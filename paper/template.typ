@@ -22,12 +22,15 @@
 #set table.cell(breakable: false)
 #show table.cell: set par(justify: false)
 #show table.cell: set text(hyphenate: true)
+// A column's heading is a name: its words break at spaces, never inside.
+#show table.cell.where(y: 0): set text(hyphenate: false)
 // The errata and remarks hold sentences in five columns: a smaller size keeps words whole.
 #show <tbl-errata>: set text(size: 9pt)
 #show <tbl-remarks>: set text(size: 9pt)
 
-// The title is never hyphenated: a word split across its lines reads badly.
+// The title is never hyphenated, nor justified: it is centred line by line.
 #align(center)[
+  #set par(justify: false)
   #text(size: 16pt, weight: "bold", hyphenate: false)[$title$]
   $if(subtitle)$#v(0.3em) #text(size: 11pt)[$subtitle$]$endif$
 ]
