@@ -31,6 +31,7 @@ from mems_accel.pipeline.tables import (
     Column,
     decimals,
     markdown_table,
+    percent,
     significant,
     text,
 )
@@ -247,7 +248,7 @@ def difference(point):
     elif point["relative_difference"] is None:
         return "beyond scan"
     else:
-        text_ = f"{100 * point['relative_difference']:+.2f} %"
+        text_ = percent(2)(point["relative_difference"]) + " %"
         text_ += " †" if unresolved(point) else ""  # marks as the caption explains them
     return text_ if point["physical"] else f"{text_} ‡"
 
@@ -347,14 +348,14 @@ write_json(
         "any_resolved": widest is not None,
         "largest_physical_F_over_h": NO_VALUE if widest is None else f"{widest['F_over_h']:g}",
         "largest_physical_difference": (
-            NO_VALUE if widest is None else f"{100 * widest['relative_difference']:+.1f} %"
+            NO_VALUE if widest is None else percent(1)(widest["relative_difference"]) + " %"
         ),
         "broken_points": ", ".join(
             f"($\\zeta = {point['zeta']:.3f}$, $F/h = {point['F_over_h']:g}$)" for point in broken
         )
         or "none",
         "broken_differences": ", ".join(
-            f"{100 * point['relative_difference']:+.1f} %"
+            percent(1)(point["relative_difference"]) + " %"
             for point in broken
             if point["relative_difference"] is not None
         )
@@ -379,7 +380,7 @@ write_json(
         "unresolved_count": counted(n_unresolved, "difference"),
         "n_small": str(len(small)),
         "resolved_small": ", ".join(
-            f"{100 * point['relative_difference']:+.2f} % ($\\zeta = {point['zeta']:.3f}$, "
+            percent(2)(point["relative_difference"]) + f" % ($\\zeta = {point['zeta']:.3f}$, "
             f"$F/h = {point['F_over_h']:g}$)"
             for point in resolved_small
         )

@@ -55,6 +55,8 @@ def test_a_clean_page_has_no_finding(tmp_path):
         ("-2.46 % at the start of a line", "hyphen as minus sign"),
         ("the largest | q3 | of the mass", "bars set as relations"),
         ("as in Table\n2, the", "reference broken across lines"),
+        ("it narrows by 48.8 \n%, from", "unit broken from its number"),
+        ("reaches 0.54\nrad. Halving", "unit broken from its number"),
     ],
 )
 def test_each_text_rule_catches_its_leak(text, kind):
@@ -64,7 +66,8 @@ def test_each_text_rule_catches_its_leak(text, kind):
 def test_hyphens_that_are_not_signs_minus_signs_and_tight_bars_pass():
     text = (
         "A dual-axis model, 2026-12-20, x-1, 1e-05, pages 3-4 and the difference \u22122.46 %;"
-        " the largest |q3|, and |R q \u2212 q| \u2264 2|q|."
+        " the largest |q3|, and |R q \u2212 q| \u2264 2|q|.\nA symbol and its unit in a table:"
+        " f2\nm"
     )
     assert guard.text_findings(text, "test") == []
 

@@ -115,7 +115,7 @@ def test_signs_of_numbers_are_minus_signs_and_math_is_left_alone(results, target
     (tmp / "results" / "nb" / "numbers.json").write_text(json.dumps({"d": number}))
     (tmp / "results" / "nb" / "tables.json").write_text(json.dumps({"t": table}))
     text = report.resolve("Found {{num:nb.d}}.\n\n{{tab:nb.t}}\n", target, resolver)
-    assert "Found \u22122.46 % ($\\zeta = -0.5$), (0.05, \u22120.1)." in text
+    assert "Found \u22122.46\u00a0% ($\\zeta = -0.5$), (0.05, \u22120.1)." in text
     assert "|---:|---:|\n| \u22121 | x-1 |" in text
 
 
@@ -125,6 +125,16 @@ def test_bars_reach_typst_as_fences_and_the_html_as_written(results):
     typst = pandoc.run(["-f", "markdown", "-t", "typst"], report.resolve(text, "typst", resolver))
     assert typst.count("lr(|") == 5 and "\\|" not in typst
     assert report.resolve(text, "html", resolver) == text + "\n"
+
+
+@pytest.mark.parametrize("target", ["typst", "html"])
+def test_a_number_and_its_unit_are_held_together(results, target):
+    resolver, tmp = results
+    text = "At 0.54 rad, {{num:nb.err}} m and 48.8 % for 2 springs, $x = 2 m$.\n"
+    resolved = report.resolve(text, target, resolver)
+    assert resolved == (
+        "At 0.54\u00a0rad, $3\\times10^{-9}$\u00a0m and 48.8\u00a0% for 2 springs, $x = 2 m$.\n"
+    )
 
 
 def test_punctuation_is_held_to_the_inline_math_beside_it():

@@ -28,6 +28,9 @@ def test_significant_figures_are_kept_with_trailing_zeros(x, digits, cell):
 def test_percent_and_decimals():
     assert tables.percent(2)(-0.01234) == "−1.23"
     assert tables.percent(1)(0.5) == "+50.0"
+    # below half the last place: no sign to give, whichever side of zero
+    assert tables.percent(2)(-4e-5) == tables.percent(2)(4e-5) == "0.00"
+    assert tables.percent(2)(6e-5) == "+0.01"
     assert tables.decimals(3)(0.1) == "0.100"
 
 

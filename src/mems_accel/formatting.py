@@ -74,11 +74,15 @@ def decimals(places):
 
 
 def percent(digits=2, signed=True):
-    """A formatter: a fraction as a percentage with `digits` decimals, e.g. +1.25."""
+    """A formatter: a fraction as a percentage with `digits` decimals, e.g. +1.25.
+
+    A value that rounds to zero is written without a sign: at that resolution it has none."""
 
     def fmt(x):
         if x is None or not math.isfinite(x):
             return NO_VALUE
+        if round(100 * x, digits) == 0:
+            return f"{0:.{digits}f}"
         return f"{100 * x:{'+' if signed else ''}.{digits}f}".replace("-", "−")
 
     return fmt

@@ -75,6 +75,10 @@ TEXT_RULES = {
 BREAK_RULES = {
     # "Table" at the end of one line and its number at the start of the next.
     "reference broken across lines": re.compile(r"\b(?:Table|Figure|Section) ?\n\d"),
+    # A number at the end of one line and its unit at the start of the next.
+    "unit broken from its number": re.compile(
+        r"(?:^|(?<=\s))[\d.]*\d ?\n(?:%|°|[mµnk]?(?:m|s|g|Hz|rad)|N|kg|J|dB)(?!\w)", re.M
+    ),
 }
 # Marks placed over or beside a base glyph by design (accents, primes).
 ACCENTS = set("˙¨ˆ˜¯´`'′″‴^~.·\u0307\u0308\u0302\u0303\u0304\u20d7→")

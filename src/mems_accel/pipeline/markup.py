@@ -27,6 +27,9 @@ NBSP = "\u00a0"  # "Table 8" is one name: no line may break inside it
 SIGN_OR_MATH = re.compile(r"(\$[^$]*\$)|(?<![\w.\-–—])-(?=\.?\d)")
 MINUS = "\u2212"
 INLINE_OR_DISPLAY_MATH = re.compile(r"\$\$.*?\$\$|\$[^$]+\$", re.S)
+# The space between a number (or math) and the unit after it, or math, left as it is.
+_UNIT = r"(?:%|°|[mµnkM]?(?:m|s|g|Hz|rad)|N|kg|J|dB)(?!\w)"
+UNIT_SPACE_OR_MATH = re.compile(r"(\$\$.*?\$\$|\$[^$]+\$)|(?<=[\d$]) (?=" + _UNIT + ")", re.S)
 # A pair of bars, |x| or \lvert x\rvert, that is not \left|x\right| already (nor a norm's \|).
 _BAR = r"(?<!\\left)(?<!\\right)(?:(?<!\\)\||\\[lr]?vert\b\s*)"
 BAR_PAIR = re.compile(_BAR + r"([^|$]+?)" + _BAR)
@@ -43,6 +46,12 @@ def minus_signs(text):
     of a line, and the HTML would keep them all as hyphens: the values are written with
     Python's ``-`` (the ``:+`` formats of the notebooks)."""
     return SIGN_OR_MATH.sub(lambda m: m[1] or MINUS, text)
+
+
+def unit_spaces(text):
+    """`text` with the space between a number and its unit ("0.54 rad", "48.8 %") made one
+    that no line breaks."""
+    return UNIT_SPACE_OR_MATH.sub(lambda m: m[1] or NBSP, text)
 
 
 def fenced_bars(text):

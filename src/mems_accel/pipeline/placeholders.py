@@ -42,6 +42,7 @@ from mems_accel.pipeline.markup import (
     fenced_bars,
     minus_signs,
     number_items,
+    unit_spaces,
 )
 from mems_accel.pipeline.results import read_json
 from mems_accel.pipeline.steps import STEPS
@@ -147,7 +148,7 @@ def resolve(text, target, resolver=None):
             out.append(_table_caption(m, labels))
         else:
             out.append(line)
-    resolved = WORD_SUBSCRIPT.sub(r"_{\\mathrm{\1}}", "\n".join(out) + "\n")
+    resolved = unit_spaces(WORD_SUBSCRIPT.sub(r"_{\\mathrm{\1}}", "\n".join(out) + "\n"))
     if target == "typst":
         resolved = fenced_bars(resolved)
     if leftover := LEFTOVER.findall(resolved):
