@@ -119,11 +119,13 @@ def test_signs_of_numbers_are_minus_signs_and_math_is_left_alone(results, target
     assert "|---:|---:|\n| \u22121 | x-1 |" in text
 
 
-def test_bars_reach_typst_as_fences_and_the_html_as_written(results):
+def test_bars_and_sans_letters_reach_typst_as_the_html_sets_them(results):
     resolver, tmp = results
     text = r"$|q_3|$, $\lvert H\rvert\,\omega_0^2$, $|a - b| \le 2|b|$, $\left|x\right|$, $\|v\|$"
+    text += r", $R^\mathsf{T}q$"
     typst = pandoc.run(["-f", "markdown", "-t", "typst"], report.resolve(text, "typst", resolver))
     assert typst.count("lr(|") == 5 and "\\|" not in typst
+    assert "R^(sans(upright(T))) q" in typst  # upright, as MathML sets a sans-serif letter
     assert report.resolve(text, "html", resolver) == text + "\n"
 
 

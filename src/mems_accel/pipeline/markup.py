@@ -33,6 +33,7 @@ UNIT_SPACE_OR_MATH = re.compile(r"(\$\$.*?\$\$|\$[^$]+\$)|(?<=[\d$]) (?=" + _UNI
 # A pair of bars, |x| or \lvert x\rvert, that is not \left|x\right| already (nor a norm's \|).
 _BAR = r"(?<!\\left)(?<!\\right)(?:(?<!\\)\||\\[lr]?vert\b\s*)"
 BAR_PAIR = re.compile(_BAR + r"([^|$]+?)" + _BAR)
+SANS_LETTERS = re.compile(r"\\mathsf\{([A-Za-z]+)\}")
 
 
 class ReportError(pandoc.RenderError):
@@ -54,12 +55,18 @@ def unit_spaces(text):
     return UNIT_SPACE_OR_MATH.sub(lambda m: m[1] or NBSP, text)
 
 
-def fenced_bars(text):
-    """`text` with each bar pair |x| (or \\lvert x\\rvert) in its math written \\left|x\\right|.
+def typst_math(text):
+    """`text` with its math written for pandoc's Typst writer, to be set as the HTML sets it.
 
-    Pandoc hands a lone bar to Typst as the symbol ``\\|``, which Typst spaces as a relation
-    ("| q₃ |"); a pair of fences, ``lr(|q₃|)``, is set tight as an absolute value."""
-    return INLINE_OR_DISPLAY_MATH.sub(lambda m: BAR_PAIR.sub(r"\\left|\1\\right|", m[0]), text)
+    Each bar pair |x| (or \\lvert x\\rvert) becomes \\left|x\\right|: pandoc hands a lone bar
+    to Typst as the symbol ``\\|``, which Typst spaces as a relation ("| q₃ |"), while a pair
+    of fences, ``lr(|q₃|)``, is set tight as an absolute value.  A sans-serif letter, the
+    transpose's T, is made upright too: Typst would slant it, as it does any letter in math."""
+
+    def written(m):
+        return SANS_LETTERS.sub(r"\\mathsf{\\mathrm{\1}}", BAR_PAIR.sub(r"\\left|\1\\right|", m[0]))
+
+    return INLINE_OR_DISPLAY_MATH.sub(written, text)
 
 
 @dataclass(frozen=True)

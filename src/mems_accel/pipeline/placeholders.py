@@ -39,9 +39,9 @@ from mems_accel.pipeline.markup import (
     TABLE_CAPTION,
     WORD_SUBSCRIPT,
     ReportError,
-    fenced_bars,
     minus_signs,
     number_items,
+    typst_math,
     unit_spaces,
 )
 from mems_accel.pipeline.results import read_json
@@ -150,7 +150,7 @@ def resolve(text, target, resolver=None):
             out.append(line)
     resolved = unit_spaces(WORD_SUBSCRIPT.sub(r"_{\\mathrm{\1}}", "\n".join(out) + "\n"))
     if target == "typst":
-        resolved = fenced_bars(resolved)
+        resolved = typst_math(resolved)
     if leftover := LEFTOVER.findall(resolved):
         raise ReportError(f"unresolved placeholders: {sorted(set(leftover))}")
     return resolved
