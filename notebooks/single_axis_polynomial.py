@@ -22,7 +22,7 @@ from mems_accel import fidelity, forcing, single_axis
 from mems_accel.derivation.single_axis import t as t_sym
 from mems_accel.figures import plotting, style
 from mems_accel.pipeline.device_spec import Device
-from mems_accel.pipeline.results import sci, write_json
+from mems_accel.pipeline.results import fixed, sci, write_json
 from mems_accel.pipeline.tables import Column, decimals, markdown_table, significant, text
 from mems_accel.require import require
 
@@ -253,6 +253,7 @@ write_json(
         "fidelity_compensated_best_omega0": dev.number(
             needed_compensated[zeta_compensated_best], spec=".3g"
         ),
-        "fidelity_zeta_second_order": f"{float(zeta_second_exact):.3f}",
+        # to the places of 1/√2 elsewhere in the report, which it equals
+        "fidelity_zeta_second_order": fixed(float(zeta_second_exact), 4),
     },
 )

@@ -170,7 +170,10 @@ def device_resonance(dev):
     return f"{dev.name} has one, at $\\gamma_3$ = {dev.number(g3)} rad/s"
 
 
-combos = ", ".join(rf"$(\omega_0, \lambda) = ({w:g}, {lam:g})$" for w, lam in no_resonance)
+# the pair's name once: "(ω₀, λ) = (1, 2.5), (1, 5), (5, 5)"
+pairs = [f"({w:g}, {lam:g})" for w, lam in no_resonance]
+named = [rf"$(\omega_0, \lambda) = {pairs[0]}$", *(f"${p}$" for p in pairs[1:])] if pairs else []
+combos = ", ".join(named)
 write_json(
     outputs["numbers"],
     {
