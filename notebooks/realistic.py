@@ -265,8 +265,10 @@ write_json(
         # a_n ∝ 1/√m: the assumed mass ten times lighter or heavier
         "noise_light_ug_rthz": f"{a_n * np.sqrt(10) * ug:.3g}",
         "noise_heavy_ug_rthz": f"{a_n / np.sqrt(10) * ug:.3g}",
-        "m_light_ug": f"{cfg['m'] * 1e9 / 10:g}",
-        "m_heavy_ug": f"{cfg['m'] * 1e9 * 10:g}",
+        # the masses in kg: µg is the acceleration's unit (a millionth of g) in these sentences
+        "m_kg": f"${sci(cfg['m'], 1)}$",
+        "m_light_kg": f"${sci(cfg['m'] / 10, 1)}$",
+        "m_heavy_kg": f"${sci(cfg['m'] * 10, 1)}$",
         "res_amplitude_khz": fixed(res_amplitude / 1e3, 2),
         "res_reading_khz": fixed(res_reading / 1e3, 2),
         "noise_m_s2_rthz": f"${sci(a_n, 2)}$",
