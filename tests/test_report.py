@@ -139,6 +139,16 @@ def test_a_number_and_its_unit_are_held_together(results, target):
     )
 
 
+@pytest.mark.parametrize("target", ["typst", "html"])
+def test_a_symbol_equal_to_one_value_is_one_piece_of_math(results, target):
+    resolver, tmp = results
+    text = "With $k_j$ = 10 N/m, $m$ =\n{{num:nb.err}} kg, $x$ = -0.5; $k$ = 10, 13, 8 N/m.\n"
+    assert report.resolve(text, target, resolver) == (
+        "With $k_j = 10$\u00a0N/m, $m = 3\\times10^{-9}$\u00a0kg, $x = -0.5$; "
+        "$k$ = 10, 13, 8\u00a0N/m.\n"
+    )
+
+
 def test_punctuation_is_held_to_the_inline_math_beside_it():
     page = pandoc.html_page("at ($x$, $y$) and $z$ here.\n", ROOT / "paper" / "report.css")
     held = re.findall(r'<span style="white-space: nowrap">(.*?)</span>', page, re.S)

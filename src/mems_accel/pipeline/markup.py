@@ -28,8 +28,14 @@ SIGN_OR_MATH = re.compile(r"(\$[^$]*\$)|(?<![\w.\-–—])-(?=\.?\d)")
 MINUS = "\u2212"
 INLINE_OR_DISPLAY_MATH = re.compile(r"\$\$.*?\$\$|\$[^$]+\$", re.S)
 # The space between a number (or math) and the unit after it, or math, left as it is.
-_UNIT = r"(?:%|°|[mµnkM]?(?:m|s|g|Hz|rad)|N|kg|J|dB)(?!\w)"
+_UNIT = r"(?:%|°|[mµnkM]?(?:m|s|g|Hz|rad)|N|kg|J|K|dB)(?!\w)"
 UNIT_SPACE_OR_MATH = re.compile(r"(\$\$.*?\$\$|\$[^$]+\$)|(?<=[\d$]) (?=" + _UNIT + ")", re.S)
+# "$x$ = 0.5" or "$x$ = $10^{-9}$": a symbol, an equals sign in the text and one value (not
+# the first of a list of three or more, "$k$ = 10, 13, 8").
+EQUALITY = re.compile(
+    r"(?<!\$)\$([^$\n]+)\$ =[ \n]"
+    r"(?:\$([^$\n]+)\$|([\u2212+-]?\d+(?:\.\d+)?)(?!\.?\d|(?:, ?[\d.]+){2}))"
+)
 # A pair of bars, |x| or \lvert x\rvert, that is not \left|x\right| already (nor a norm's \|).
 _BAR = r"(?<!\\left)(?<!\\right)(?:(?<!\\)\||\\[lr]?vert\b\s*)"
 BAR_PAIR = re.compile(_BAR + r"([^|$]+?)" + _BAR)
@@ -47,6 +53,17 @@ def minus_signs(text):
     of a line, and the HTML would keep them all as hyphens: the values are written with
     Python's ``-`` (the ``:+`` formats of the notebooks)."""
     return SIGN_OR_MATH.sub(lambda m: m[1] or MINUS, text)
+
+
+def joined_equalities(text):
+    """`text` with each "$x$ = 0.5" written as one piece of math, "$x = 0.5$": the equals sign
+    and the number are then set in the math's font, as in the equations, not in the text's."""
+
+    def joined(m):
+        value = m[2] if m[2] is not None else m[3].replace(MINUS, "-")
+        return f"${m[1]} = {value}$"
+
+    return EQUALITY.sub(joined, text)
 
 
 def unit_spaces(text):

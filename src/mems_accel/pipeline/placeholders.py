@@ -39,6 +39,7 @@ from mems_accel.pipeline.markup import (
     TABLE_CAPTION,
     WORD_SUBSCRIPT,
     ReportError,
+    joined_equalities,
     minus_signs,
     number_items,
     typst_math,
@@ -148,7 +149,8 @@ def resolve(text, target, resolver=None):
             out.append(_table_caption(m, labels))
         else:
             out.append(line)
-    resolved = unit_spaces(WORD_SUBSCRIPT.sub(r"_{\\mathrm{\1}}", "\n".join(out) + "\n"))
+    resolved = WORD_SUBSCRIPT.sub(r"_{\\mathrm{\1}}", "\n".join(out) + "\n")
+    resolved = unit_spaces(joined_equalities(resolved))
     if target == "typst":
         resolved = typst_math(resolved)
     if leftover := LEFTOVER.findall(resolved):
