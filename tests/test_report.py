@@ -149,6 +149,18 @@ def test_a_symbol_equal_to_one_value_is_one_piece_of_math(results, target):
     )
 
 
+@pytest.mark.parametrize("target", ["typst", "html"])
+def test_a_value_inside_math_is_filled_as_math(results, target):
+    resolver, tmp = results
+    (tmp / "results" / "nb" / "numbers.json").write_text(
+        json.dumps({"err": "$3\\times10^{-9}$", "neg": "\u22122"})
+    )
+    text = "Over $t \\in [{{num:nb.neg}}, {{num:nb.err}}]$ s, and {{num:nb.err}} after it.\n"
+    assert report.resolve(text, target, resolver) == (
+        "Over $t \\in [-2, 3\\times10^{-9}]$\u00a0s, and $3\\times10^{-9}$ after it.\n"
+    )
+
+
 def test_punctuation_is_held_to_the_inline_math_beside_it():
     page = pandoc.html_page("at ($x$, $y$) and $z$ here.\n", ROOT / "paper" / "report.css")
     held = re.findall(r'<span style="white-space: nowrap">(.*?)</span>', page, re.S)

@@ -26,6 +26,7 @@ NBSP = "\u00a0"  # "Table 8" is one name: no line may break inside it
 # A hyphen-minus as a number's sign ("-2.46 %"), or inline math, which sets its own signs.
 SIGN_OR_MATH = re.compile(r"(\$[^$]*\$)|(?<![\w.\-–—])-(?=\.?\d)")
 MINUS = "\u2212"
+INLINE_MATH = re.compile(r"(?<!\$)\$[^$\n]+\$(?!\$)")
 INLINE_OR_DISPLAY_MATH = re.compile(r"\$\$.*?\$\$|\$[^$]+\$", re.S)
 # The space between a number (or math) and the unit after it, or math, left as it is.
 _UNIT = r"(?:%|°|[mµnkM]?(?:m|s|g|Hz|rad)|N|kg|J|K|dB)(?!\w)"

@@ -33,7 +33,9 @@ from mems_accel.pipeline.alt_text import alt_texts
 from mems_accel.pipeline.markup import (
     EQUATION_LINE,
     FIGURE,
+    INLINE_MATH,
     LEFTOVER,
+    MINUS,
     PLACEHOLDER,
     REF_KINDS,
     TABLE_CAPTION,
@@ -132,7 +134,7 @@ def resolve(text, target, resolver=None):
     lines = choose(text, resolver).splitlines()
     labels = number_items(lines)
     lines = [
-        PLACEHOLDER.sub(lambda p: inline(p, labels, resolver), line)
+        PLACEHOLDER.sub(lambda p: inline(p, labels, resolver), _in_math(line, labels, resolver))
         if not EQUATION_LINE.match(line)
         else line
         for line in lines
@@ -156,6 +158,16 @@ def resolve(text, target, resolver=None):
     if leftover := LEFTOVER.findall(resolved):
         raise ReportError(f"unresolved placeholders: {sorted(set(leftover))}")
     return resolved
+
+
+def _in_math(line, labels, resolver):
+    """`line` with the placeholders inside its math, ``$t \\in [0, {{num:...}}]$``, filled with
+    their values as math: without their own dollars, and with a TeX minus sign."""
+
+    def as_math(p):
+        return inline(p, labels, resolver).replace("$", "").replace(MINUS, "-")
+
+    return INLINE_MATH.sub(lambda m: PLACEHOLDER.sub(as_math, m[0]), line)
 
 
 def choose(text, resolver):
