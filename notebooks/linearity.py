@@ -89,7 +89,7 @@ write_csv(outputs["comparison"], {(r["omega0"], r["lam"], r["E"]): r for r in ro
 given = significant(2) if dev.source else significant(6)
 source_columns = [
     Column("$\\omega_0$", "rad/s", given),
-    Column("$\\lambda$", "1/s", given),
+    Column("$\\lambda$", "s⁻¹", given),
     Column("$E$", "", significant(1)),
     Column("exact $\\gamma_{max}$", "rad/s", significant(4)),
     Column("side", "", text, align="center"),

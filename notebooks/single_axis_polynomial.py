@@ -214,7 +214,7 @@ fid_table = markdown_table(
      for z, w in needed.items()],
 )  # fmt: skip
 dev_table = markdown_table(
-    [Column("$\\omega_0$", "rad/s", text), Column("$\\lambda$", "1/s", text),
+    [Column("$\\omega_0$", "rad/s", text), Column("$\\lambda$", "s⁻¹", text),
      Column("$\\zeta$", "", significant(3)), Column("peak error", "%", decimals(1))],
     [(f"{w:g}", f"{lam:g}", lam / w, 100 * e) for (w, lam), e in peak_errors.items()],
 )  # fmt: skip

@@ -314,7 +314,7 @@ def nomenclature():
         (sa.c, "damping constant", "N s/m"),
         (sa.h, "packaging width", "m"),
         (sa.omega0, "natural frequency, $\\sqrt{k/m}$", "rad/s"),
-        (sa.lam, "damping coefficient, $c/(2m)$", "1/s"),
+        (sa.lam, "damping coefficient, $c/(2m)$", "s⁻¹"),
         (zeta, "damping ratio, $\\lambda/\\omega_0$", "1"),
         (Q, "quality factor, $1/(2\\zeta)$", "1"),
         (sa.gamma, "forcing frequency", "rad/s"),
