@@ -17,6 +17,8 @@
 // A table's caption stays on the page of the table's first rows, never alone at a page foot.
 #show figure.caption.where(kind: table): it => block(sticky: true, it)
 #show link: set text(fill: rgb("#1f4e9c"))
+// A linked file name (a caption's notebook) is one word: no line breaks it at a slash.
+#show link: it => if it.body.func() == raw { box(it) } else { it }
 // A long table (the errata) breaks between rows, never inside one, and repeats its header
 // (pandoc writes it as table.header) on every page.
 #set table.cell(breakable: false)

@@ -56,6 +56,7 @@ def test_a_clean_page_has_no_finding(tmp_path):
         ("the largest | q3 | of the mass", "bars set as relations"),
         ("as in Table\n2, the", "reference broken across lines"),
         ("it narrows by 48.8 \n%, from", "unit broken from its number"),
+        ("simulation, θ = 0. notebooks/\ndual_axis_simulation.py", "file name broken across lines"),
         ("reaches 0.54\nrad. Halving", "unit broken from its number"),
     ],
 )

@@ -75,6 +75,8 @@ TEXT_RULES = {
 BREAK_RULES = {
     # "Table" at the end of one line and its number at the start of the next.
     "reference broken across lines": re.compile(r"\b(?:Table|Figure|Section) ?\n\d"),
+    # A file name cut at a slash: "notebooks/" ending one line.
+    "file name broken across lines": re.compile(r"\w/ ?\n[\w.-]+\.(?:py|png|gif|json|html)\b"),
     # A number at the end of one line and its unit at the start of the next.
     "unit broken from its number": re.compile(
         r"(?:^|(?<=\s))[\d.]*\d ?\n(?:%|°|[mµnk]?(?:m|s|g|Hz|rad)|N|kg|J|dB)(?!\w)", re.M
