@@ -9,6 +9,7 @@ import re
 from dataclasses import dataclass
 
 from mems_accel.pipeline import pandoc
+from mems_accel.pipeline.typeset import NBSP
 
 PLACEHOLDER = re.compile(r"\{\{(eq|num|ref|tab):([A-Za-z0-9_]+)\.([A-Za-z0-9_-]+)\}\}")
 FIGURE = re.compile(
@@ -22,69 +23,10 @@ LEFTOVER = re.compile(r"\{\{[^}]*\}\}")
 # A word as subscript (max, opt, res, cm): set upright, as a label rather than a product.
 WORD_SUBSCRIPT = re.compile(r"_\{([A-Za-z]{3,}|cm|eq)\}")
 REF_KINDS = {"fig": "fig", "tab": "tbl", "sec": "sec"}  # {{ref:KIND.ID}} -> anchor prefix
-NBSP = "\u00a0"  # "Table 8" is one name: no line may break inside it
-# A hyphen-minus as a number's sign ("-2.46 %"), or inline math, which sets its own signs.
-SIGN_OR_MATH = re.compile(r"(\$[^$]*\$)|(?<![\w.\-–—])-(?=\.?\d)")
-MINUS = "\u2212"
-INLINE_MATH = re.compile(r"(?<!\$)\$[^$\n]+\$(?!\$)")
-INLINE_OR_DISPLAY_MATH = re.compile(r"\$\$.*?\$\$|\$[^$]+\$", re.S)
-# The space between a number (or math) and the unit after it, or math, left as it is.
-_UNIT = r"(?:%|°|[mµnkM]?(?:m|s|g|Hz|rad)|N|kg|J|K|dB)(?!\w)"
-UNIT_SPACE_OR_MATH = re.compile(r"(\$\$.*?\$\$|\$[^$]+\$)|(?<=[\d$]) (?=" + _UNIT + ")", re.S)
-# "$x$ = 0.5" or "$x$ = $10^{-9}$": a symbol, an equals sign in the text and one value (not
-# the first of a list of three or more, "$k$ = 10, 13, 8").
-EQUALITY = re.compile(
-    r"(?<!\$)\$([^$\n]+)\$ =[ \n]"
-    r"(?:\$([^$\n]+)\$|([\u2212+-]?\d+(?:\.\d+)?)(?!\.?\d|(?:, ?[\d.]+){2}))"
-)
-# A pair of bars, |x| or \lvert x\rvert, that is not \left|x\right| already (nor a norm's \|).
-_BAR = r"(?<!\\left)(?<!\\right)(?:(?<!\\)\||\\[lr]?vert\b\s*)"
-BAR_PAIR = re.compile(_BAR + r"([^|$]+?)" + _BAR)
-SANS_LETTERS = re.compile(r"\\mathsf\{([A-Za-z]+)\}")
 
 
 class ReportError(pandoc.RenderError):
     """The report cannot be built as asked; the message says what is missing."""
-
-
-def minus_signs(text):
-    """`text` with every sign of a number outside math set as a minus sign, not a hyphen.
-
-    Typst makes most of them minus signs itself, but not one that pandoc escapes as the start
-    of a line, and the HTML would keep them all as hyphens: the values are written with
-    Python's ``-`` (the ``:+`` formats of the notebooks)."""
-    return SIGN_OR_MATH.sub(lambda m: m[1] or MINUS, text)
-
-
-def joined_equalities(text):
-    """`text` with each "$x$ = 0.5" written as one piece of math, "$x = 0.5$": the equals sign
-    and the number are then set in the math's font, as in the equations, not in the text's."""
-
-    def joined(m):
-        value = m[2] if m[2] is not None else m[3].replace(MINUS, "-")
-        return f"${m[1]} = {value}$"
-
-    return EQUALITY.sub(joined, text)
-
-
-def unit_spaces(text):
-    """`text` with the space between a number and its unit ("0.54 rad", "48.8 %") made one
-    that no line breaks."""
-    return UNIT_SPACE_OR_MATH.sub(lambda m: m[1] or NBSP, text)
-
-
-def typst_math(text):
-    """`text` with its math written for pandoc's Typst writer, to be set as the HTML sets it.
-
-    Each bar pair |x| (or \\lvert x\\rvert) becomes \\left|x\\right|: pandoc hands a lone bar
-    to Typst as the symbol ``\\|``, which Typst spaces as a relation ("| q₃ |"), while a pair
-    of fences, ``lr(|q₃|)``, is set tight as an absolute value.  A sans-serif letter, the
-    transpose's T, is made upright too: Typst would slant it, as it does any letter in math."""
-
-    def written(m):
-        return SANS_LETTERS.sub(r"\\mathsf{\\mathrm{\1}}", BAR_PAIR.sub(r"\\left|\1\\right|", m[0]))
-
-    return INLINE_OR_DISPLAY_MATH.sub(written, text)
 
 
 @dataclass(frozen=True)

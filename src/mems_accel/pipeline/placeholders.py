@@ -33,22 +33,24 @@ from mems_accel.pipeline.alt_text import alt_texts
 from mems_accel.pipeline.markup import (
     EQUATION_LINE,
     FIGURE,
-    INLINE_MATH,
     LEFTOVER,
-    MINUS,
     PLACEHOLDER,
     REF_KINDS,
     TABLE_CAPTION,
     WORD_SUBSCRIPT,
     ReportError,
-    joined_equalities,
-    minus_signs,
     number_items,
-    typst_math,
-    unit_spaces,
 )
 from mems_accel.pipeline.results import read_json
 from mems_accel.pipeline.steps import STEPS
+from mems_accel.pipeline.typeset import (
+    INLINE_MATH,
+    MINUS,
+    joined_equalities,
+    minus_signs,
+    typst_math,
+    unit_spaces,
+)
 
 CONDITIONAL = re.compile(r"\{\{if:(\w+)\.(\w+)\}\}(.*?)(?:\{\{else\}\}(.*?))?\{\{end\}\}", re.S)
 
