@@ -266,9 +266,9 @@ grid_table = markdown_table(
         Column("$F/h$", "", significant(1), width=2),
         Column("dual-axis $\\gamma_\\mathrm{max}$", "rad/s", significant(4)),
         Column("single-axis $\\gamma_\\mathrm{max}$", "rad/s", significant(4)),
-        Column("swing $R/h$", "", significant(2), width=4),
+        Column("swing $R/h$", "", significant(2), width=5),  # room for 5.6 × 10⁻⁵
         Column("largest $|q_3|$", "mrad", significant(2)),
-        Column("$q_3$ drift", "mrad", significant(2)),
+        Column("$q_3$ drift", "mrad", significant(2), width=5),  # and for 3.0 × 10⁻⁴
         Column("spread", "", text, width=2),
         Column("difference", "", text, width=5),  # room for "−12.60 % ‡"
     ],

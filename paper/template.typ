@@ -29,6 +29,9 @@
 // The errata and remarks hold sentences in five columns: a smaller size keeps words whole.
 #show <tbl-errata>: set text(size: 9pt)
 #show <tbl-remarks>: set text(size: 9pt)
+// The sweep's grid has eleven columns of numbers: at that size each cell holds on one line
+// (its caption keeps the size of the others).
+#show <tbl-sweep-grid>: it => { show table: set text(size: 9pt); it }
 
 // The title is never hyphenated, nor justified: it is centred line by line.
 #align(center)[
