@@ -161,10 +161,15 @@ def test_a_value_inside_math_is_filled_as_math(results, target):
     )
 
 
-def test_punctuation_is_held_to_the_inline_math_beside_it():
-    page = pandoc.html_page("at ($x$, $y$) and $z$ here.\n", ROOT / "paper" / "report.css")
+def test_punctuation_and_units_are_held_to_the_inline_math_beside_them():
+    markdown = "at ($x$, $y$) and $z$ here, $d = 3$\u00a0m/s.\n"
+    page = pandoc.html_page(markdown, ROOT / "paper" / "report.css")
     held = re.findall(r'<span style="white-space: nowrap">(.*?)</span>', page, re.S)
-    assert [re.sub(r"<math.*?</math>", "M", h, flags=re.S) for h in held] == ["(M,", "M)"]
+    assert [re.sub(r"<math.*?</math>", "M", h, flags=re.S) for h in held] == [
+        "(M,",
+        "M)",
+        "M\u00a0m/s.",
+    ]
     assert re.search(r"and\s*<math", page)  # math with spaces either side can still break
 
 

@@ -14,11 +14,13 @@ REMOTE = re.compile(
 )
 
 
-# Inline math with the punctuation on either side of it.  A browser may break a line on either
-# side of inline math whatever the character there (CSS Text 3, §5.1), so "(" would end a
-# line and "," or ")" start one; a span that does not wrap holds them together.
+# Inline math with the punctuation on either side of it, and the unit after it.  A browser may
+# break a line on either side of inline math whatever the character there, a no-break space
+# included (CSS Text 3, §5.1), so "(" would end a line and "," or ")" or "m" start one; a span
+# that does not wrap holds them together.
 PUNCTUATED_MATH = re.compile(
-    r"(?P<before>[(\[“‘]*)(?P<math><math display=\"inline\".*?</math>)(?P<after>[)\],.;:?!”’]*)",
+    r"(?P<before>[(\[“‘]*)(?P<math><math display=\"inline\".*?</math>)"
+    r"(?P<after>(?:\u00a0[^\s<]+|[)\],.;:?!”’])*)",
     re.S,
 )
 
