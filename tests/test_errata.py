@@ -347,8 +347,8 @@ def test_resonance_pairs_counted_by_hand():
 
 def test_polynomial_drive():
     assert cs.polynomial_stop()["passed"]
-    # f₂ = A(1 − 1/(t⁴ + 1)); 1/(t⁴ + 1) ≈ t⁻⁴ − t⁻⁸, whose second derivative is 20 t⁻⁶ + ...
-    assert cs.polynomial_split()["tail"] == "- 20 A"
+    # f₂ = f∞(1 − 1/(t⁴ + 1)); 1/(t⁴ + 1) ≈ t⁻⁴ − t⁻⁸, whose second derivative is 20 t⁻⁶ + ...
+    assert cs.polynomial_split()["tail"] == r"- 20 f_{\infty}"
     assert cs.h_cancels()["passed"]
 
 

@@ -28,6 +28,8 @@ f_dot, q_dot, q1 = sm.symbols(r"\dot{f} \dot{q}_{1} q_{1}", real=True)
 # The source's homogeneous constants, printed A and B as there; C_ in Python, since A (the
 # amplitude) is another symbol of the same printed name.
 C_A, C_B = sm.symbols("A B")
+# The polynomial motion's end position: the source's A, the report's f_∞ (Table 1).
+f_inf = sm.Symbol(r"f_\infty", positive=True)
 
 
 def amplitude():
@@ -160,25 +162,27 @@ def resonance_pairs(k_values, lam_values, mass):
 
 
 def polynomial_stop():
-    """Source §2.2.1: f₂ = At⁴/(t⁴ + 1) never reaches A and never stops for t > 0."""
-    f2 = A * t**4 / (t**4 + 1)
-    reaches = sm.solve(sm.Eq(f2, A), t)
+    """Source §2.2.1: f₂ = f∞t⁴/(t⁴ + 1) never reaches f∞ and never stops for t > 0."""
+    f2 = f_inf * t**4 / (t**4 + 1)
+    reaches = sm.solve(sm.Eq(f2, f_inf), t)
     stops = sm.solve(sm.Eq(f2.diff(t), 0), t)  # t > 0 by the symbol's assumption
     return {
         "limit": inline(sm.limit(f2, t, sm.oo)),
-        "passed": bool(reaches == [] and stops == [] and sm.limit(f2, t, sm.oo) == A),
+        "passed": bool(reaches == [] and stops == [] and sm.limit(f2, t, sm.oo) == f_inf),
     }
 
 
 def polynomial_split():
     """Source §3.1.2: the drive −f̈₂ is rational in t and dies out as t⁻⁶, no sinusoid."""
-    f2_dd = (A * t**4 / (t**4 + 1)).diff(t, 2)
+    f2_dd = (f_inf * t**4 / (t**4 + 1)).diff(t, 2)
     tail = sm.limit(f2_dd * t**6, t, sm.oo)
-    form = over(mul(-4, A, sq(t), add(mul(5, t**4), -3)), sm.Pow(add(t**4, 1), 3, evaluate=False))
+    form = over(
+        mul(-4, f_inf, sq(t), add(mul(5, t**4), -3)), sm.Pow(add(t**4, 1), 3, evaluate=False)
+    )
     return {
         "f2_dd": checked(form, f2_dd, inline),
         "tail": inline(tail),
-        "passed": bool(f2_dd.is_rational_function(t) and tail == -20 * A),
+        "passed": bool(f2_dd.is_rational_function(t) and tail == -20 * f_inf),
     }
 
 

@@ -122,11 +122,12 @@ errata:
   class: ambiguity
   quote: 'decelerates to a stop at x = 1'
   correction: >-
-    $f_2 < A$ and $\dot f_2 > 0$ for every $t > 0$; the packaging approaches $x = A$ only as
-    $t \to \infty$.
+    $f_2 < f_\infty$ and $\dot f_2 > 0$ for every $t > 0$; the packaging approaches
+    $x = f_\infty$ only as $t \to \infty$.
   check: >-
-    For $f_2 = At^4/(t^4 + 1)$ (source eq. (8)), $f_2 = A$ and $\dot f_2 = 0$ have no solution
-    with $t > 0$, and $\lim_{t \to \infty} f_2 = [[limit]]$.
+    For $f_2 = f_\infty t^4/(t^4 + 1)$ (source eq. (8), whose $A$ is $f_\infty$ here),
+    $f_2 = f_\infty$ and $\dot f_2 = 0$ have no solution with $t > 0$, and
+    $\lim_{t \to \infty} f_2 = [[limit]]$.
   compute: claims_single_axis:polynomial_stop
 
 - id: polynomial-split
