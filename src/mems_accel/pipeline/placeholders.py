@@ -45,7 +45,7 @@ from mems_accel.pipeline.results import read_json
 from mems_accel.pipeline.steps import STEPS
 from mems_accel.pipeline.typeset import (
     INLINE_MATH,
-    MINUS,
+    as_math,
     joined_equalities,
     minus_signs,
     typst_math,
@@ -166,10 +166,10 @@ def _in_math(line, labels, resolver):
     """`line` with the placeholders inside its math, ``$t \\in [0, {{num:...}}]$``, filled with
     their values as math: without their own dollars, and with a TeX minus sign."""
 
-    def as_math(p):
-        return inline(p, labels, resolver).replace("$", "").replace(MINUS, "-")
+    def filled(p):
+        return as_math(inline(p, labels, resolver))
 
-    return INLINE_MATH.sub(lambda m: PLACEHOLDER.sub(as_math, m[0]), line)
+    return INLINE_MATH.sub(lambda m: PLACEHOLDER.sub(filled, m[0]), line)
 
 
 def choose(text, resolver):

@@ -29,6 +29,11 @@ BAR_PAIR = re.compile(_BAR + r"([^|$]+?)" + _BAR)
 SANS_LETTERS = re.compile(r"\\mathsf\{([A-Za-z]+)\}")
 
 
+def as_math(value):
+    """A value of the text written inside math: no dollars of its own, and TeX's minus."""
+    return value.replace("$", "").replace(MINUS, "-")
+
+
 def minus_signs(text):
     """`text` with every sign of a number outside math set as a minus sign, not a hyphen.
 
@@ -43,8 +48,7 @@ def joined_equalities(text):
     and the number are then set in the math's font, as in the equations, not in the text's."""
 
     def joined(m):
-        value = m[2] if m[2] is not None else m[3].replace(MINUS, "-")
-        return f"${m[1]} = {value}$"
+        return f"${m[1]} = {as_math(m[2] if m[2] is not None else m[3])}$"
 
     return EQUALITY.sub(joined, text)
 
