@@ -286,14 +286,18 @@ def pytest_collection_modifyitems(session, config, items):
     Every process (each pytest-xdist worker, or the one process without it) starts the builds
     its tests need in the background at once; one process makes each, while the tests that
     need none run.  The tests that need one come last, those needing only the tiny build first.
+    A session that runs no test (``--collect-only``, as an editor's test discovery does, or
+    ``--setup-plan``) starts none.
     """
 
     def needs(item):
         wanted = {f for f in BUILD_FIXTURES if f in getattr(item, "fixturenames", ())}
         return wanted | {_AFTER[f] for f in wanted if f in _AFTER}
 
-    wanted = [f for f in BUILD_FIXTURES if any(f in needs(item) for item in items)]
     items.sort(key=lambda item: (bool(needs(item)), bool(needs(item) - {"tiny_build"})))
+    if config.option.collectonly or config.option.setupplan:
+        return
+    wanted = [f for f in BUILD_FIXTURES if any(f in needs(item) for item in items)]
     folder = _shared_folder(config)
     folder.mkdir(parents=True, exist_ok=True)
     _SESSION.update(folder=folder)

@@ -71,3 +71,23 @@ def test_a_maker_that_dies_leaves_the_build_to_the_next_asker(tmp_path):
     assert died == [("", 3)] and calls(tmp_path) == 1
     assert ask(tmp_path, "ok", 1) == [("build made in probe", 0)]
     assert calls(tmp_path) == 2
+
+
+def test_collecting_the_tests_starts_no_build(tmp_path):
+    """``--collect-only`` (an editor's test discovery) and ``--setup-plan`` run no test, so
+    they make none of the builds that the collected tests need."""
+    for option in ("--collect-only", "--setup-plan"):
+        base = tmp_path / option.strip("-")
+        cmd = [sys.executable, "-m", "pytest", option, "-q", "-p", "no:cacheprovider",
+               "--basetemp", str(base), str(ROOT / "tests" / "test_faults.py")]  # fmt: skip
+        proc = subprocess.run(
+            cmd,
+            capture_output=True,
+            text=True,
+            cwd=ROOT,
+            timeout=120,
+        )
+        assert proc.returncode == 0, proc.stdout[-2000:] + proc.stderr[-2000:]
+        # It did collect a test that needs the tiny build.
+        assert "test_bad_config_fails_before_any_job_and_touches_nothing" in proc.stdout
+        assert not (base / "shared-builds").exists(), sorted((base / "shared-builds").iterdir())
