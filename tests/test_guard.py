@@ -58,6 +58,8 @@ def test_a_clean_page_has_no_finding(tmp_path):
         ("it narrows by 48.8 \n%, from", "unit broken from its number"),
         ("simulation, θ = 0. notebooks/\ndual_axis_simulation.py", "file name broken across lines"),
         ("reaches 0.54\nrad. Halving", "unit broken from its number"),
+        ("a thermal noise at 300\nK, with", "unit broken from its number"),
+        ("resonating at 1.2\nMHz here", "unit broken from its number"),
     ],
 )
 def test_each_text_rule_catches_its_leak(text, kind):

@@ -14,6 +14,8 @@ import re
 from dataclasses import dataclass
 from html.parser import HTMLParser
 
+from mems_accel.pipeline.typeset import UNIT
+
 CM = 72 / 2.54  # PDF points per centimetre
 # The page of paper/template.typ: A4 with these margins (a test keeps the two in step).
 PAGE_MARGINS_CM = (2.2, 2.4)  # (x, y)
@@ -78,9 +80,7 @@ BREAK_RULES = {
     # A file name cut at a slash: "notebooks/" ending one line.
     "file name broken across lines": re.compile(r"\w/ ?\n[\w.-]+\.(?:py|png|gif|json|html)\b"),
     # A number at the end of one line and its unit at the start of the next.
-    "unit broken from its number": re.compile(
-        r"(?:^|(?<=\s))[\d.]*\d ?\n(?:%|°|[mµnk]?(?:m|s|g|Hz|rad)|N|kg|J|dB)(?!\w)", re.M
-    ),
+    "unit broken from its number": re.compile(rf"(?:^|(?<=\s))[\d.]*\d ?\n{UNIT}", re.M),
 }
 # Marks placed over or beside a base glyph by design (accents, primes).
 ACCENTS = set("˙¨ˆ˜¯´`'′″‴^~.·\u0307\u0308\u0302\u0303\u0304\u20d7→")

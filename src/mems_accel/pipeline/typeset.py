@@ -14,9 +14,10 @@ MATH = r"\$\$.*?\$\$|\$[^$]+\$"  # display or inline math of Markdown
 INLINE_MATH = re.compile(r"(?<!\$)\$[^$\n]+\$(?!\$)")
 # A hyphen-minus as a number's sign ("-2.46 %"), or math, which sets its own signs.
 SIGN_OR_MATH = re.compile(rf"({MATH})|(?<![\w.\-–—])-(?=\.?\d)", re.S)
+# The units the report writes after a number (the guard checks that none is split from it).
+UNIT = r"(?:%|°|[mµnkM]?(?:m|s|g|Hz|rad)|N|kg|J|K|dB)(?!\w)"
 # The space between a number (or math) and the unit after it, or math, left as it is.
-_UNIT = r"(?:%|°|[mµnkM]?(?:m|s|g|Hz|rad)|N|kg|J|K|dB)(?!\w)"
-UNIT_SPACE_OR_MATH = re.compile(rf"({MATH})|(?<=[\d$]) (?={_UNIT})", re.S)
+UNIT_SPACE_OR_MATH = re.compile(rf"({MATH})|(?<=[\d$]) (?={UNIT})", re.S)
 # "$x$ = 0.5" or "$x$ = $10^{-9}$": a symbol, an equals sign in the text and one value (not
 # the first of a list of three or more, "$k$ = 10, 13, 8").
 EQUALITY = re.compile(
