@@ -1,14 +1,17 @@
-"""Edit each file of the package in turn and see which rules a dry run of the tiny build schedules.
+"""Edit each file of the package, and add a sentence to each notebook, in turn, and see which
+rules a dry run of the tiny build schedules.
 
     python tests/edit_each.py TINY_BUILD FOLDER RESULT_JSON
 
-The expectation is each file's importers, from the import graph, and every rule that uses
-their results, from the rule graph.  The shared fixture ``edited_each`` (conftest.py) runs this
-in a process of its own as soon as the tiny build is there, beside the other tests: its dry
-runs are forks of one process that has imported Snakemake, and a fork is only safe from a
-process that runs no threads.  Two workers, one per core, take half of the files each.
+The expectation is each file's importers, from the import graph (a notebook: its own step),
+and every rule that uses their results, from the rule graph.  The shared fixture
+``edited_each`` (conftest.py) runs this in a process of its own as soon as the tiny build is
+there, beside the other tests: its dry runs are forks of one process that has imported
+Snakemake, and a fork is only safe from a process that runs no threads.  Two workers, one per
+core, take half of the files each.
 Writes ``{"checked": N, "wrong": {file: {"want": [...], "got": [...]}}, "scheduled": {file:
-[...]}}``: the files whose rules were not the expected ones, and the rules each edit scheduled.
+[...]}}`` for the package's files under "files" and for the notebooks under "notebooks": the
+files whose rules were not the expected ones, and the rules each edit scheduled.
 """
 
 import json
@@ -32,14 +35,24 @@ def package_files():
     )
 
 
+def notebook_files():
+    return sorted(ROOT / step.notebook for step in STEPS.values())
+
+
+# A sentence of text, as a Markdown cell of the percent format, at the end of a notebook.
+SENTENCE = b"\n# %% [markdown]\n# A sentence added to the text.\n"
+
+
 def expected_steps(module):
-    """The notebook steps (and other rules) whose code closure holds `module`."""
+    """The notebook steps (and other rules) whose notebook is `module` or whose code closure
+    holds it."""
     src = ROOT / "src"
     runner = deps.closure([NOTEBOOK_RUNNER], src)
     steps = {
         name
         for name, step in STEPS.items()
-        if module in deps.closure([ROOT / step.notebook, NOTEBOOK_RUNNER], src)
+        if module == ROOT / step.notebook
+        or module in deps.closure([ROOT / step.notebook, NOTEBOOK_RUNNER], src)
     }
     rules = {
         "report": deps.closure([ROOT / paths.PACKAGE / "pipeline" / "report.py"], src),
@@ -89,8 +102,7 @@ def edit_each(modules, base, tiny):
     for module in modules:
         copy = checkout / module.relative_to(ROOT)
         original, stat = copy.read_bytes(), copy.stat()
-        edit = b"\n/* edited */\n" if copy.suffix == ".css" else b"\n# edited\n"
-        copy.write_bytes(original + edit)
+        copy.write_bytes(original + _edit(module))
         try:
             code, out = snakemake("--dry-run", *args)
         finally:  # as it was, mtime included, so it does not count as edited next time
@@ -105,10 +117,18 @@ def edit_each(modules, base, tiny):
     return wrong, scheduled_by
 
 
+def _edit(path):
+    """What is appended to `path`: a comment, or a sentence of text to a notebook."""
+    if path.parent == ROOT / "notebooks":
+        return SENTENCE
+    return b"\n/* edited */\n" if path.suffix == ".css" else b"\n# edited\n"
+
+
 def main(tiny, base, result):
     import edit_keys  # here: it imports this module
 
-    files, keys = package_files(), edit_keys.leaf_keys()
+    notebooks = notebook_files()
+    files, keys = package_files() + notebooks, edit_keys.leaf_keys()
     base = Path(base)
     with ProcessPoolExecutor(2, mp_context=multiprocessing.get_context("fork")) as pool:
         file_parts = [
@@ -127,7 +147,19 @@ def main(tiny, base, result):
                 wrong.update(part_wrong)
                 scheduled_by.update(part_scheduled)
             found[name] = {"checked": len(checked), "wrong": wrong, "scheduled": scheduled_by}
+    found["notebooks"] = _apart(found["files"], [p.relative_to(ROOT).as_posix() for p in notebooks])
     Path(result).write_text(json.dumps(found))
+
+
+def _apart(found, names):
+    """The entries of `found` (as :func:`main` writes it) for the files `names`, removed from it."""
+    part = {
+        "checked": len(names),
+        "wrong": {n: found["wrong"].pop(n) for n in names if n in found["wrong"]},
+        "scheduled": {n: found["scheduled"].pop(n) for n in names},
+    }
+    found["checked"] -= len(names)
+    return part
 
 
 if __name__ == "__main__":

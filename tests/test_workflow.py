@@ -194,6 +194,19 @@ def test_editing_each_package_file_reruns_exactly_the_steps_that_import_it(edite
 
 
 @pytest.mark.slow
+def test_a_sentence_added_to_each_notebook_reruns_its_step_and_what_uses_its_results(edited_each):
+    """A Markdown cell appended to each notebook in turn reruns that notebook's step and what
+    uses its results, nothing else (tests/edit_each.py)."""
+    found = edited_each["notebooks"]
+    assert found["checked"] == len(edit_each.notebook_files()) == len(STEPS)
+    assert not found["wrong"], found["wrong"]
+    # The README's example, written out by hand: a notebook whose results only the report reads.
+    assert set(found["scheduled"]["notebooks/frequency_response.py"]) == {
+        *("frequency_response", "publish_figure", "report", "publish_report")
+    }
+
+
+@pytest.mark.slow
 def test_changing_each_config_key_reruns_exactly_the_steps_that_declare_it(edited_each):
     """Each leaf key of the configuration, changed in turn, reruns the rules that declare it
     and what uses their results, nothing else (tests/edit_keys.py)."""
