@@ -1,5 +1,8 @@
 """The sweep through Snakemake's generic cluster executor, with a local submit command."""
 
+import os
+import subprocess
+import time
 from pathlib import Path
 
 import pytest
@@ -65,3 +68,25 @@ def test_a_failing_point_leaves_the_other_points_outputs(tiny_build, tmp_path):
     assert not (build / targets[1]).exists()
     kept = build / targets[0]
     assert kept.read_bytes() == (tiny_build.root / targets[0]).read_bytes()
+
+
+def test_the_submit_script_starts_the_job_without_the_fork_servers_socket(tmp_path):
+    """submit.sh drops the variable that names the fork server's socket, as a scheduler must:
+    the job starts as on a compute node, which cannot reach the socket.  (A cluster build
+    itself starts no fork server, since its jobs are not local, so the test above cannot see
+    this.)"""
+    jobscript = tmp_path / "job.sh"
+    seen = tmp_path / "seen"
+    jobscript.write_text(f'env > "{seen}.tmp" && mv "{seen}.tmp" "{seen}"\n')
+    env = {**os.environ, warm.VARIABLE: str(tmp_path / "fork-server.sock"), "KEPT": "yes"}
+    submit = ROOT / "profiles" / "cluster-local" / "submit.sh"
+    proc = subprocess.run(
+        ["bash", str(submit), str(jobscript)], cwd=tmp_path, env=env, capture_output=True, text=True
+    )
+    assert proc.returncode == 0 and proc.stdout.strip().isdigit(), proc.stderr  # a job id
+    for _ in range(200):  # the job runs in the background
+        if seen.exists():
+            break
+        time.sleep(0.05)
+    names = {line.split("=", 1)[0] for line in seen.read_text().splitlines()}
+    assert "KEPT" in names and warm.VARIABLE not in names
