@@ -56,6 +56,7 @@ rule rulegraph:
         "logs/rulegraph.log",
     # First of all: its Snakemake needs no fork server, so it runs while the fork server starts.
     priority: 10
+    # Both ends of the pipe log to the job's log.
     shell:
-        "python -m snakemake -s {input.snakefile} --rulegraph --nolock --quiet all 2> >(tee {log} >&2)"
-        " | python -m mems_accel.pipeline.warm mems_accel.figures.dag > {output}"
+        "(python -m snakemake -s {input.snakefile} --rulegraph --nolock --quiet all"
+        " | python -m mems_accel.pipeline.warm mems_accel.figures.dag > {output}) 2> >(tee {log} >&2)"

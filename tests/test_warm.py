@@ -311,3 +311,19 @@ def test_with_warm_starts_off_a_step_writes_the_bytes_it_writes_warm(tiny_build,
     assert step.figures()
     for target in targets:
         assert (build / target).read_bytes() == (tiny_build.root / target).read_bytes(), target
+
+
+@pytest.mark.slow
+def test_the_rule_graph_job_logs_why_it_starts_cold_and_writes_the_bytes_it_writes_warm(
+    tiny_build, tmp_path
+):
+    """The rule graph's job is a pipe (Snakemake's graph into the drawer's parser): the line
+    the parser's cold start says is in the job's log too, as for every other job."""
+    target, log = Path("results", "workflow", "rulegraph.dot"), Path("logs", "rulegraph.log")
+    build = tmp_path / "build"
+    build.mkdir()
+    proc = workflow(build, str(target))  # one job: no fork server (warm.MIN_JOBS)
+    assert proc.returncode == 0, proc.stderr[-3000:]
+    said = (build / log).read_text().splitlines()
+    assert f"mems_accel.figures.dag {warm.COLD}: no fork server" in "\n".join(said), said
+    assert (build / target).read_bytes() == (tiny_build.root / target).read_bytes()
