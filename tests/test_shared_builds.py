@@ -10,6 +10,8 @@ import subprocess
 import sys
 import textwrap
 
+import pytest
+
 from conftest import ROOT
 
 # One asker: a process that registers a maker counting its calls, then asks for the build.
@@ -73,6 +75,7 @@ def test_a_maker_that_dies_leaves_the_build_to_the_next_asker(tmp_path):
     assert calls(tmp_path) == 2
 
 
+@pytest.mark.slow  # two runs of pytest, over a second
 def test_collecting_the_tests_starts_no_build(tmp_path):
     """``--collect-only`` (an editor's test discovery) and ``--setup-plan`` run no test, so
     they make none of the builds that the collected tests need."""

@@ -154,6 +154,7 @@ def test_a_fork_server_that_starts_nothing_leaves_the_job_to_start_cold(job, sho
     _assert_cold(proc, "the fork server did not start it")
 
 
+@pytest.mark.slow  # the fork server's imports take seconds (as for every test that uses it)
 def test_off_linux_the_job_starts_cold_even_with_a_fork_server(job, fork_server):
     work, env, _ = job
     off_linux = (
@@ -248,6 +249,7 @@ def _gone(pid, within=10.0):
     return True
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize("sig", [signal.SIGTERM, signal.SIGKILL])
 def test_a_job_stopped_or_killed_takes_its_fork_with_it(job, fork_server, tmp_path, sig):
     client, fork = _start_sleeper(job, fork_server, tmp_path)
