@@ -183,6 +183,24 @@ def test_an_error_names_the_file_and_line_of_the_bad_value(tmp_path):
     assert f"`single_axis.m` ({mine}, line 4): must be > 0, got -1.0" in message
 
 
+@pytest.mark.parametrize(
+    ("line", "key", "value"),
+    [
+        ("m: .nan", "single_axis.m", "nan"),
+        ("m: .inf", "single_axis.m", "inf"),
+        ("m: -.inf", "single_axis.m", "-inf"),
+        ("k: [1.0, .nan]", "single_axis.k[1]", "nan"),
+    ],
+)
+def test_a_number_that_is_not_finite_is_refused_naming_the_key_file_and_line(
+    tmp_path, line, key, value
+):
+    """YAML's .nan and .inf are floats that pass every schema bound (NaN compares false)."""
+    mine = tmp_path / "mine.yaml"
+    message = refusal(mine, f"# my settings\nsingle_axis:\n  {line}\n")
+    assert f"`{key}` ({mine}, line 3): must be a finite number, got {value}" in message
+
+
 def test_an_error_in_a_command_line_value_blames_the_command_line(tmp_path):
     with pytest.raises(config.ConfigError) as err:
         config.load_layers([ROOT / paths.CONFIG], {"dual_axis": {"k": "0"}}, SCHEMA)
