@@ -70,15 +70,18 @@ def scheduled(proc):
     `proc` is a finished process or the text it printed.  A dry run prints the table on
     stdout, a build with its log on stderr.
     """
+    return set(job_counts(proc))
+
+
+def job_counts(proc):
+    """How many jobs of each rule a (dry) run schedules, from its job table, as
+    :func:`scheduled` reads it."""
     out = proc if isinstance(proc, str) else proc.stdout + proc.stderr
     if "Job stats:" not in out:
-        return set()
+        return {}
     table = out.split("Job stats:")[1].split("total")[0]
-    return {
-        line.split()[0]
-        for line in table.splitlines()
-        if line.strip() and not line.startswith(("job", "-"))
-    }
+    rows = [line.split() for line in table.splitlines()]
+    return {row[0]: int(row[1]) for row in rows if row and not row[0].startswith(("job", "-"))}
 
 
 class ForkedSnakemake:

@@ -7,7 +7,7 @@ from pathlib import Path
 
 import pytest
 
-from conftest import ROOT, TINY, sweep_folder, workflow
+from conftest import ROOT, TINY, job_counts, sweep_folder, workflow
 from mems_accel.pipeline import paths, warm
 
 NOT_PASSED_ON = f"no fork server ({warm.VARIABLE} is not set)"
@@ -68,6 +68,11 @@ def test_a_failing_point_leaves_the_other_points_outputs(tiny_build, tmp_path):
     assert not (build / targets[1]).exists()
     kept = build / targets[0]
     assert kept.read_bytes() == (tiny_build.root / targets[0]).read_bytes()
+    # The same command again reruns the failed point alone.
+    again = workflow(build, "--dry-run", *targets, config=[TINY, grid], cwd=ROOT)
+    assert again.returncode == 0, again.stderr[-3000:]
+    assert job_counts(again) == {"sweep_point": 1}, again.stdout[-3000:]
+    assert f"output: {targets[1]}" in again.stdout, again.stdout[-3000:]
 
 
 def test_the_submit_script_starts_the_job_without_the_fork_servers_socket(tmp_path):

@@ -2,6 +2,7 @@
 Each leaves either the right result or a clear error, and never a half-written file.  A failed
 integration is tested with each model (test_single_axis.py, test_dual_axis.py)."""
 
+import fcntl
 import hashlib
 import json
 import re
@@ -135,6 +136,25 @@ def test_the_build_command_restores_a_deleted_committed_file(committed_tiny):
         }
         assert changed_tracked(root) == "", committed
     assert scheduled(workflow(root, "--dry-run")) == set()
+
+
+@pytest.mark.slow
+def test_a_second_build_in_the_folder_is_refused_only_while_the_first_holds_its_lock(
+    tiny_build, tmp_path
+):
+    """The lock a running build holds (rules/common.smk, onstart), held here instead."""
+    root = tmp_path / "tiny"
+    shutil.copytree(tiny_build.root, root, symlinks=True)
+    figure = root / "figures" / "bode.png"
+    figure.unlink()  # something for the build to do
+    with open(root / ".snakemake" / "build.lock", "w") as lock:
+        fcntl.flock(lock, fcntl.LOCK_EX | fcntl.LOCK_NB)
+        refused = workflow(root)
+    assert refused.returncode != 0
+    assert f"another build is running in {root}" in refused.stderr, refused.stderr[-3000:]
+    assert not figure.exists()
+    proc = workflow(root)  # the lock released, as when the first build ends or dies
+    assert proc.returncode == 0 and figure.is_file(), proc.stderr[-3000:]
 
 
 @pytest.mark.slow
