@@ -202,3 +202,34 @@ def test_off_the_platform_the_report_fails_with_a_failing_figure(trees, monkeypa
     code, out = _check(build, ELSEWHERE, monkeypatch, capsys)
     assert code == 1 and f"DIFFERS: {REPORT}" in out and "the same text" in out, out
     assert f"its figures do not all agree: {PLOT}" in out
+
+
+def _git(repo, *args):
+    subprocess.run(["git", *args], cwd=repo, check=True, capture_output=True)
+
+
+def _commit(repo):
+    _git(repo, "add", "-A")
+    _git(repo, "-c", "user.name=t", "-c", "user.email=t@t", "commit", "-q", "-m", "figures")
+
+
+def test_without_against_the_committed_file_is_the_one_in_git_head(trees, monkeypatch, capsys):
+    """A check of the working tree itself compares a changed figure with git's HEAD, and
+    only if HEAD holds the bytes the manifest hashes."""
+    repo, _ = trees
+    _git(repo, "init", "-q")
+    _commit(repo)
+    _retouch(repo / PLOT, dx=60)
+    diffs = repo.parent / "diffs"
+    monkeypatch.setattr(float_kernels, "kernel_platform", lambda: ELSEWHERE)
+    assert manifest.check(diffs=diffs) == 0
+    out = capsys.readouterr().out
+    assert f"WITHIN TOLERANCE: {PLOT}" in out and f"RMS difference {_one_rms(60):.4f}" in out
+    assert (diffs / "plot-expected.png").read_bytes() == subprocess.run(
+        ["git", "show", f"HEAD:{PLOT}"], cwd=repo, capture_output=True, check=True
+    ).stdout
+    assert (diffs / "plot.png").read_bytes() == (repo / PLOT).read_bytes()
+    _commit(repo)  # HEAD now holds the changed figure, not the one the manifest hashes
+    assert manifest.check(diffs=diffs) == 1
+    out = capsys.readouterr().out
+    assert f"DIFFERS: {PLOT}" in out and "is not found: no diff" in out, out
