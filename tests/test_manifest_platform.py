@@ -233,3 +233,24 @@ def test_without_against_the_committed_file_is_the_one_in_git_head(trees, monkey
     assert manifest.check(diffs=diffs) == 1
     out = capsys.readouterr().out
     assert f"DIFFERS: {PLOT}" in out and "is not found: no diff" in out, out
+
+
+@pytest.mark.parametrize("change", ["a frame more", "slower frames"])
+def test_off_the_platform_an_animation_with_another_timeline_fails(
+    trees, monkeypatch, capsys, change
+):
+    """Identical frames pass the RMS test, but not another number or timing of frames."""
+    _, build = trees
+    frames = _animation(build / ANIMATION)
+    path = build / ANIMATION
+    if change == "a frame more":  # the square one step further (GIF merges equal frames)
+        extra = frames[-1].copy()
+        ImageDraw.Draw(extra).rectangle([35, 5, 50, 20], fill=1)
+        frames[0].save(path, save_all=True, append_images=[*frames[1:], extra], duration=100)
+        said = "3 frames -> 4 frames"
+    else:
+        frames[0].save(path, save_all=True, append_images=frames[1:], duration=150, loop=0)
+        said = "the frame durations changed"
+    code, out = _check(build, ELSEWHERE, monkeypatch, capsys)
+    assert code == 1 and f"DIFFERS: {ANIMATION}" in out and said in out, out
+    assert (build.parent / "diffs" / "animation-expected.gif").is_file()
