@@ -6,6 +6,14 @@ syntax tree, those inside functions (a module ``__getattr__`` included), and the
 of each package on the way.
 """
 
+import json
+import os
+import subprocess
+import sys
+from pathlib import Path
+
+import pytest
+
 from conftest import ROOT
 from mems_accel.pipeline import deps
 
@@ -98,3 +106,49 @@ def test_an_import_from_a_lower_layer_is_found_inside_a_function(tmp_path):
 
 def test_the_model_imports_no_checks_figures_or_workflow_and_those_no_workflow():
     assert imports_against_the_layers(ROOT / "src") == []
+
+
+# Imports each named module of the package afresh (none of the package's modules loaded
+# before it; third-party ones stay, for speed) and prints the package files that loaded.
+_LOADED = """
+import importlib, json, sys
+src, names = sys.argv[1], json.loads(sys.argv[2])
+sys.path.insert(0, src)
+found = {}
+for name in names:
+    for loaded in [m for m in sys.modules if m.split(".")[0] == "mems_accel"]:
+        del sys.modules[loaded]
+    importlib.import_module(name)
+    found[name] = sorted(
+        m.__file__ for n, m in sys.modules.items() if n.split(".")[0] == "mems_accel"
+    )
+print(json.dumps(found))
+"""
+
+
+@pytest.mark.slow  # imports the whole package once per module
+def test_a_module_loads_no_package_file_that_its_import_graph_leaves_out():
+    """Python's own imports against the import graph the workflow reads from the source
+    (`deps.closure`): whatever a module loads when imported is in its closure, which may hold
+    more (imports inside functions run only when called)."""
+    src = ROOT / "src"
+    files = sorted((src / "mems_accel").rglob("*.py"))
+    names = {
+        ".".join(f.relative_to(src).with_suffix("").parts).removesuffix(".__init__"): f
+        for f in files
+    }
+    proc = subprocess.run(
+        [sys.executable, "-c", _LOADED, str(src), json.dumps(sorted(names))],
+        capture_output=True,
+        text=True,
+        env={k: v for k, v in os.environ.items() if k != "PYTHONPATH"},
+        timeout=300,
+    )
+    assert proc.returncode == 0, proc.stderr[-3000:]
+    loaded = json.loads(proc.stdout)
+    assert set(loaded) == set(names)
+    missing = {
+        name: sorted(set(map(Path, files_loaded)) - set(deps.closure([names[name]], src)))
+        for name, files_loaded in loaded.items()
+    }
+    assert not {n: m for n, m in missing.items() if m}, missing

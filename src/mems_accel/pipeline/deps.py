@@ -118,6 +118,11 @@ def imports(path):
     return sorted(p for p in _module_deps(Path(path).resolve()) if p.suffix == ".py")
 
 
+def _module_name(path, src):
+    """The dotted name of the package file `path` under `src` (a package: its own name)."""
+    return ".".join(path.relative_to(src).with_suffix("").parts).removesuffix(".__init__")
+
+
 def _src_of(path):
     """The folder holding the ``mems_accel`` package that `path` belongs to."""
     for parent in Path(path).parents:
@@ -159,7 +164,9 @@ def closure(files, src):
             f = f.resolve()
             todo |= _direct(src, _scan(f)[0])
             if src / PACKAGE in f.parents:
-                todo.add(f)  # the module a rule runs is code of the rule
+                # The module a rule runs is code of the rule, and so is each package above it,
+                # whose __init__.py Python runs first.
+                todo |= _direct(src, [_module_name(f, src)]) | {f}
     seen = set()
     while todo:  # each path was built from the resolved `src` (the package holds no symlinks)
         path = todo.pop()
