@@ -119,7 +119,7 @@ def edit_each(modules, base, tiny):
 
 def _edit(path):
     """What is appended to `path`: a comment, or a sentence of text to a notebook."""
-    if path.parent == ROOT / "notebooks":
+    if path.parent == ROOT / paths.NOTEBOOKS:
         return SENTENCE
     return b"\n/* edited */\n" if path.suffix == ".css" else b"\n# edited\n"
 
