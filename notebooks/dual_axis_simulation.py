@@ -62,7 +62,8 @@ def rest_velocity(motion, gamma):
 
 
 def tolerance_change(motion, t_end, **kwargs):
-    """Largest change of (q/h, q̇/(h ω₀)) when both tolerances are halved."""
+    """Largest change of (q₁/h, q₂/h, q₃), and of their speeds in units of (h/T, h/T, 1/T),
+    when both tolerances are halved."""
     a = run(motion, t_end, **kwargs)
     b = run(motion, t_end, **kwargs, halved=True)
     return float(

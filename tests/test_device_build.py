@@ -17,9 +17,10 @@ import re
 
 import numpy as np
 import pytest
+import yaml
 from scipy.integrate import solve_ivp
 
-from conftest import DEVICE
+from conftest import DEVICE, ROOT
 
 NAME, M, F0, Q = (DEVICE["device"][key] for key in ("name", "m", "f0", "Q"))
 K_B, T, G = 1.380649e-23, 300.0, 9.80665  # J/K (exact), the config's K, standard gravity
@@ -84,10 +85,37 @@ def own(text):
     return text[: text.rindex("Errata")]
 
 
+def readme_section():
+    """The README's "Your own device" section."""
+    text = (ROOT / "README.md").read_text()
+    start = text.index("## Your own device")
+    return text[start : text.index("\n## ", start)]
+
+
+# What the README says the report gives for its device, each as it prints it.
+README_NUMBERS = {"nm": "1.73 nm", "µs": "304 µs", "µg/√Hz": "46.5 µg/√Hz"}
+
+
+def test_the_readme_builds_this_device_and_gives_its_numbers_as_computed_here():
+    section = readme_section()
+    block = re.search(r"```yaml\n(.*?)```", section, re.S).group(1)
+    assert yaml.safe_load(block) == DEVICE
+    computed = {
+        "nm": G / OMEGA0**2 * 1e9,
+        "µs": settling_time() * 1e6,
+        "µg/√Hz": math.sqrt(4 * K_B * T * OMEGA0 / (M * Q)) / G * 1e6,
+    }
+    for unit, written in README_NUMBERS.items():
+        assert f"({written})" in section, written
+        assert float(written.split()[0]) == float(f"{computed[unit]:.3g}"), (written, computed)
+
+
 @pytest.mark.slow
 def test_a_mems_device_is_built_and_reported_in_its_own_units(report_text):
     text = report_text
     assert has(text, NAME)
+    for written in README_NUMBERS.values():
+        assert has(text, written), written
     t_s = settling_time() * 1e6
     assert near(text, "µs", t_s), t_s
     noise = math.sqrt(4 * K_B * T * OMEGA0 / (M * Q)) / G * 1e6
