@@ -48,8 +48,6 @@ try:
     )
 except ConfigError as err:
     raise WorkflowError(str(err)) from None
-# What a notebook opened by hand in this folder reads (mems_accel.pipeline.notebook.defaults).
-record_build(config, CHECKOUT)
 
 
 def source(path):
@@ -168,6 +166,10 @@ onstart:
             f"another build is running in {Path.cwd()} (it holds {lock_path})"
         ) from None
     _BUILD_LOCK.append(handle)
+    # What a notebook opened by hand in this folder reads (mems_accel.pipeline.notebook.defaults).
+    # Here, not at parse time: a dry run, --report, or the rule graph's own --rulegraph run
+    # parses this file too, with a configuration of its own, and builds nothing.
+    record_build(config, CHECKOUT)
     # None when warm starts are off (MEMS_ACCEL_WARM=off), impossible here, or when too few
     # jobs run here to repay the fork server: jobs start cold.
     fork_server = warm.start_for_build(jobs=_local_warm_jobs())

@@ -2,6 +2,7 @@
 
 import base64
 import json
+import shutil
 import sys
 from pathlib import Path
 
@@ -268,3 +269,45 @@ def test_a_hand_run_follows_a_config_file_or_the_last_build_of_its_folder(tmp_pa
     assert params["device"]["Q"] == 3.0
     assert inputs["numeric"] == str(build / "results/dual_axis_derivation/numeric.json")
     assert Path(outputs["dual_axis_damped"]).is_relative_to(build / "scratch")
+
+
+def test_a_folder_named_by_hand_must_hold_its_own_build_record(tmp_path, monkeypatch):
+    """Else a mistyped folder, or one relative to another working directory, would quietly
+    take the configuration of a build above it, with inputs from a folder that holds none."""
+    built = tmp_path / "built"
+    monkeypatch.chdir(built.mkdir() or built)
+    monkeypatch.delenv(paths.ROOT_VARIABLE, raising=False)
+    cfg = mconfig.load_layers([ROOT / paths.CONFIG], {}, mconfig.load_schema(ROOT / paths.SCHEMA))
+    notebook.record_build({**cfg, "device": {**cfg["device"], "name": "recorded"}}, ROOT)
+    (built / "typo").mkdir()
+    monkeypatch.chdir(ROOT / "notebooks")  # where JupyterLab starts its kernels
+    assert notebook.defaults("frequency_response", folder=built)[0]["device"]["name"] == "recorded"
+    for wrong in (built / "typo", "built"):
+        with pytest.raises(FileNotFoundError, match=r"`folder` .* holds no build record"):
+            notebook.defaults("frequency_response", folder=wrong)
+    mine = tmp_path / "mine.yaml"
+    mine.write_text("device: {name: my part}\n")
+    params, inputs, _ = notebook.defaults("frequency_response", configfile=mine, folder="built")
+    assert params["device"]["name"] == "my part"  # a configuration given: any folder will do
+    assert all(Path(p).is_relative_to(ROOT / "notebooks" / "built") for p in inputs.values())
+
+
+def test_the_root_variable_names_the_checkout_over_a_build_record(tmp_path, monkeypatch):
+    """MEMS_ACCEL_ROOT wins over the checkout that the build folder's record names: the
+    configuration file given is laid over that checkout's config/config.yaml."""
+    other = tmp_path / "other"
+    (other / paths.CONFIG).parent.mkdir(parents=True)
+    (other / "Snakefile").write_text("")
+    shutil.copy2(ROOT / paths.SCHEMA, other / paths.SCHEMA)
+    text = (ROOT / paths.CONFIG).read_text()
+    assert "  d: 0.3 " in text
+    (other / paths.CONFIG).write_text(text.replace("  d: 0.3 ", "  d: 0.25", 1))
+    build = tmp_path / "build"
+    monkeypatch.chdir(build.mkdir() or build)
+    notebook.record_build({}, ROOT)
+    mine = tmp_path / "mine.yaml"
+    mine.write_text("device: {h: 1.0}\n")
+    monkeypatch.delenv(paths.ROOT_VARIABLE, raising=False)
+    assert notebook.defaults("schematics", configfile=mine)[0]["device"]["d"] == 0.3
+    monkeypatch.setenv(paths.ROOT_VARIABLE, str(other))
+    assert notebook.defaults("schematics", configfile=mine)[0]["device"]["d"] == 0.25

@@ -5,6 +5,7 @@ fixture; the real configuration is built once, by ``full_build`` (test_figures.p
 """
 
 import hashlib
+import json
 import re
 import shutil
 from pathlib import Path
@@ -13,8 +14,8 @@ import pytest
 
 import edit_each
 import edit_keys
-from conftest import ROOT, scheduled, workflow
-from mems_accel.pipeline import deps, manifest, paths, steps
+from conftest import DEVICE, ROOT, TINY, scheduled, workflow
+from mems_accel.pipeline import config, deps, manifest, notebook, paths, steps
 from mems_accel.pipeline.steps import STEPS
 
 NOTEBOOK_RUNNER = ROOT / paths.PACKAGE / "pipeline" / "notebook.py"
@@ -78,6 +79,25 @@ def test_a_built_folder_has_nothing_to_do_even_after_it_moves(tiny_build, tmp_pa
     proc = workflow(moved, "--dry-run")
     assert proc.returncode == 0, proc.stderr
     assert scheduled(proc) == set(), proc.stdout[-3000:]
+
+
+@pytest.mark.slow
+def test_a_hand_run_for_a_build_folder_gets_the_configuration_it_was_built_with(
+    tiny_build, device_build
+):
+    """The record a build leaves for hand runs holds its own layers, after its nested
+    --rulegraph run and after a dry run with other values, which both parse the Snakefile."""
+    tiny = config.load_layers(
+        [ROOT / paths.CONFIG, TINY], {}, config.load_schema(ROOT / paths.SCHEMA)
+    )
+    dry = workflow(tiny_build.root, "--dry-run", "--config", "single_axis={k: [3.0]}")
+    assert dry.returncode == 0, dry.stderr
+    assert json.loads((tiny_build.root / notebook.RECORD).read_text())["config"] == tiny
+    params, inputs, _ = notebook.defaults("single_axis_sinusoidal", folder=tiny_build.root)
+    assert params["single_axis"]["k"] == tiny["single_axis"]["k"] != [3.0]
+    assert params["single_axis"]["n_t"] == tiny["single_axis"]["n_t"]
+    params, _, _ = notebook.defaults("frequency_response", folder=device_build.root)
+    assert params["device"]["name"] == DEVICE["device"]["name"]
 
 
 @pytest.mark.slow

@@ -46,22 +46,41 @@ def _recorded(start):
     return None, None
 
 
+def _recorded_in(folder, needed):
+    """(`folder`, its own record): a folder named by hand must be the build folder itself, or,
+    when no configuration depends on it (not `needed`), one that no build ran in yet."""
+    if (folder / RECORD).is_file():
+        return folder, json.loads((folder / RECORD).read_text())
+    if needed:
+        raise FileNotFoundError(
+            f"`folder` {folder} holds no build record ({RECORD}): build there first, or name "
+            f"the build folder (a relative path is taken from {Path.cwd()})"
+        )
+    return folder, None
+
+
 def defaults(name, into_workflow=False, configfile=None, folder=None):
     """Parameters and paths for a notebook opened by hand.
 
-    The build folder is `folder`, else the nearest folder at or above the working directory
-    that a build ran in, else the checkout.  The configuration is the one that folder's last
-    build ran with; `configfile` (YAML laid over the checkout's ``config/config.yaml``, as
-    ``--configfile`` does) takes its place.  Inputs are that folder's last results; outputs go
-    to its ``scratch/`` unless `into_workflow`, so that a hand run never changes what the
-    workflow built.  The parameters are the step's declared keys, recorded as under the
-    workflow, so an undeclared key fails by hand too.
+    The build folder is `folder` (relative to the working directory), else the nearest folder
+    at or above the working directory that a build ran in, else the checkout.  The
+    configuration is the one that folder's last build ran with; `configfile` (YAML laid over
+    the checkout's ``config/config.yaml``, as ``--configfile`` does) takes its place.  The
+    checkout is the one the build folder's record names, else the one :func:`paths.checkout`
+    finds; ``MEMS_ACCEL_ROOT`` names it instead of either.  Inputs are that folder's last
+    results; outputs go to its ``scratch/`` unless `into_workflow`, so that a hand run never
+    changes what the workflow built.  The parameters are the step's declared keys, recorded
+    as under the workflow, so an undeclared key fails by hand too.
     """
     from mems_accel.pipeline import config
 
-    build, record = _recorded(folder or Path.cwd())
-    root = Path(record["checkout"]) if record else paths.checkout()
-    build = Path(folder).resolve() if folder else build or root
+    if folder is None:
+        build, record = _recorded(Path.cwd())
+    else:
+        build, record = _recorded_in(Path(folder).resolve(), needed=configfile is None)
+    named = os.environ.get(paths.ROOT_VARIABLE)
+    root = Path(record["checkout"]) if record and not named else paths.checkout()
+    build = build or root
     step = STEPS[name]
     if configfile is not None or record is None:
         files = [root / paths.CONFIG, *([configfile] if configfile is not None else [])]
