@@ -282,6 +282,17 @@ def _shared_folder(config):
     return (base.parent if hasattr(config, "workerinput") else base) / "shared-builds"
 
 
+def needs(item):
+    """The shared builds a test needs, with those they are made from."""
+    wanted = {f for f in BUILD_FIXTURES if f in getattr(item, "fixturenames", ())}
+    return wanted | {_AFTER[f] for f in wanted if f in _AFTER}
+
+
+def unmarked_build_tests(items):
+    """The ids of the tests that need a shared build and lack the slow marker."""
+    return [item.nodeid for item in items if needs(item) and not item.get_closest_marker("slow")]
+
+
 @pytest.hookimpl(trylast=True)  # after `-m` and `-k` have deselected what will not run
 def pytest_collection_modifyitems(session, config, items):
     """Run the tests that need no shared build first, and start the builds that are needed.
@@ -292,11 +303,8 @@ def pytest_collection_modifyitems(session, config, items):
     A session that runs no test (``--collect-only``, as an editor's test discovery does, or
     ``--setup-plan``) starts none.
     """
-
-    def needs(item):
-        wanted = {f for f in BUILD_FIXTURES if f in getattr(item, "fixturenames", ())}
-        return wanted | {_AFTER[f] for f in wanted if f in _AFTER}
-
+    if unmarked := unmarked_build_tests(items):  # the quick suite would make its builds
+        raise pytest.UsageError(f"tests that need a shared build lack the slow marker: {unmarked}")
     items.sort(key=lambda item: (bool(needs(item)), bool(needs(item) - {"tiny_build"})))
     if config.option.collectonly or config.option.setupplan:
         return

@@ -8,6 +8,7 @@ of each package on the way.
 
 import json
 import os
+import re
 import subprocess
 import sys
 from pathlib import Path
@@ -106,6 +107,29 @@ def test_an_import_from_a_lower_layer_is_found_inside_a_function(tmp_path):
 
 def test_the_model_imports_no_checks_figures_or_workflow_and_those_no_workflow():
     assert imports_against_the_layers(ROOT / "src") == []
+
+
+def readme_layer_rows():
+    """The README's layer table: for each layer (0, 1, 2), the names its row writes in
+    backticks, a subpackage as ``name/``."""
+    text = (ROOT / "README.md").read_text()
+    rows = [line for line in text.splitlines() if line.startswith(("| 1. ", "| 2. ", "| 3. "))]
+    assert len(rows) == 3, rows
+    return [set(re.findall(r"`([\w/]+)`", row.split("|")[2])) for row in rows]
+
+
+def test_the_readmes_layer_table_names_every_module_in_its_layer():
+    """A module in the layer its subpackage puts it in; derivation/ and checks/ by folder."""
+    rows, src = readme_layer_rows(), ROOT / "src"
+    missing = []
+    for module in sorted((src / "mems_accel").rglob("*.py")):
+        parts = module.relative_to(src / "mems_accel").parts
+        if module.name == "__init__.py":
+            continue
+        named = f"{parts[0]}/" if parts[0] in ("derivation", "checks") else module.stem
+        if named not in rows[layer(src, module)]:
+            missing.append(f"{'/'.join(parts)} (layer {layer(src, module) + 1})")
+    assert not missing, missing
 
 
 # Imports each named module of the package afresh (none of the package's modules loaded

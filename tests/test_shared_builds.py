@@ -9,10 +9,11 @@ maker that dies leaves the build to the next asker.
 import subprocess
 import sys
 import textwrap
+from types import SimpleNamespace
 
 import pytest
 
-from conftest import ROOT
+from conftest import ROOT, needs, unmarked_build_tests
 
 # One asker: a process that registers a maker counting its calls, then asks for the build.
 ASKER = textwrap.dedent(
@@ -94,3 +95,22 @@ def test_collecting_the_tests_starts_no_build(tmp_path):
         # It did collect a test that needs the tiny build.
         assert "test_bad_config_fails_before_any_job_and_touches_nothing" in proc.stdout
         assert not (base / "shared-builds").exists(), sorted((base / "shared-builds").iterdir())
+
+
+def test_a_test_that_needs_a_shared_build_without_the_slow_marker_is_named():
+    """The quick suite (``-m "not slow"``) makes no shared build: conftest stops a session
+    holding a test that would."""
+
+    def item(nodeid, fixtures, slow):
+        marker = object() if slow else None
+        return SimpleNamespace(
+            nodeid=nodeid, fixturenames=fixtures, get_closest_marker=lambda _: marker
+        )
+
+    items = [
+        item("a", ["tmp_path"], slow=False),
+        item("b", ["device_build"], slow=True),
+        item("c", ["edited_each"], slow=False),
+    ]
+    assert unmarked_build_tests(items) == ["c"]
+    assert needs(items[2]) == {"edited_each", "tiny_build"}
