@@ -1,6 +1,7 @@
 """The configuration: defaults are valid, and each malformed config names its key."""
 
 import copy
+import re
 
 import pytest
 
@@ -181,6 +182,12 @@ def test_an_error_names_the_file_and_line_of_the_bad_value(tmp_path):
     mine = tmp_path / "mine.yaml"
     message = refusal(mine, "# my settings\nsingle_axis:\n  n_t: 11\n  m: -1.0\n")
     assert f"`single_axis.m` ({mine}, line 4): must be > 0, got -1.0" in message
+    # config/README.md's example of this very file, as it shows it
+    readme = (ROOT / paths.SCHEMA.parent / "README.md").read_text()
+    example = re.search(r"\n\n((?:    .*\n)+)", readme).group(1)
+    shown = [line.strip() for line in example.splitlines()]
+    assert shown[0] == "the configuration is invalid:" and shown[0] in message
+    assert shown[1].replace("my.yaml", str(mine)) in [x.strip() for x in message.splitlines()]
 
 
 @pytest.mark.parametrize(
@@ -223,10 +230,14 @@ def test_a_device_file_replaces_the_default_stiffness_and_damping(tmp_path):
     assert cfg["device"]["h"] == default()["device"]["h"]  # the keys the file leaves alone
 
 
-def test_two_alternatives_in_one_file_are_named_with_the_file_and_line(tmp_path):
+@pytest.mark.parametrize("pair", [("f0: 12000.0", "k: 11.4"), ("Q: 3.0", "zeta: 0.2")])
+def test_two_alternatives_in_one_file_are_named_with_the_file_and_line(tmp_path, pair):
     mine = tmp_path / "mine.yaml"
-    message = refusal(mine, "device:\n  name: my part\n  f0: 12000.0\n  k: 11.4\n")
-    assert f"`device.f0` ({mine}, line 3): give exactly one of `f0` and `k`" in message
+    message = refusal(mine, f"device:\n  name: my part\n  {pair[0]}\n  {pair[1]}\n")
+    first, second = (p.split(":")[0] for p in pair)
+    assert f"`device.{first}` ({mine}, line 3): give exactly one of `{first}` and `{second}`" in (
+        message
+    )
 
 
 def test_a_device_without_its_damping_is_refused():

@@ -69,3 +69,29 @@ def test_values_are_shown_as_in_the_config():
     assert config_readme.admits(bounded) == "> 0, < 1"
     listed = {"type": "array", "minItems": 4, "maxItems": 4, "items": bounded}
     assert config_readme.admits(listed) == "a list of 4, each > 0, < 1"
+
+
+def schema_defaults(node, prefix=""):
+    """(dotted key, default) of every key of the schema that states a default."""
+    for key, sub in node.get("properties", {}).items():
+        if "properties" in sub:
+            yield from schema_defaults(sub, f"{prefix}{key}.")
+        elif "default" in sub:
+            yield f"{prefix}{key}", sub["default"]
+
+
+def test_the_defaults_shown_are_the_values_of_config_yaml():
+    """The tables' default column comes from the schema; config/config.yaml is what a build
+    runs with. Every key of the file has a default in the schema, and each is the file's value,
+    but for the device's stiffness and damping, whose alternatives (f0, Q) have none."""
+    values = yaml.safe_load((ROOT / paths.CONFIG).read_text())
+
+    def at(key):
+        node = values
+        for part in key.split("."):
+            node = node[part]
+        return node
+
+    defaults = dict(schema_defaults(SCHEMA))
+    assert {k: at(k) for k in defaults} == defaults
+    assert set(leaf_keys(values)) - set(defaults) == {"device.k", "device.zeta"}

@@ -26,3 +26,5 @@ def test_the_notebook_runs_the_explorer_only_by_hand():
 def test_the_frequency_slider_spans_the_device(omega0):
     value, low, high = explorer.slider_range(omega0)
     assert 10**low < omega0 < 10**high and 10**value == pytest.approx(omega0)
+    # "a tenth to a thousand times its ω₀" (README)
+    assert (10**low, 10**high) == pytest.approx((omega0 / 10, omega0 * 1000), rel=1e-12)

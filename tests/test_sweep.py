@@ -7,7 +7,7 @@ import numpy as np
 import pytest
 from scipy.integrate import solve_ivp
 
-from conftest import ROOT, TINY, sweep_folder, workflow
+from conftest import ROOT, TINY, quick_sweep_spec, sweep_folder, workflow
 from mems_accel import device, dual_axis, linearity, sweep
 from mems_accel.packaging import PackagingMotion
 from mems_accel.pipeline import config, paths
@@ -227,3 +227,20 @@ def test_the_sweep_step_reports_a_point_below_the_scan_as_a_bound(tiny_build, tm
     omega0 = math.sqrt(tiny["device"]["k"] / tiny["device"]["m"])
     bound = tiny["sweep"]["scan_min"] * math.sqrt(2 * 5.0) * omega0
     assert f"below scan: < {bound:.4g} rad/s" in row, row
+
+
+def test_gamma_max_over_omega_t_depends_on_zeta_and_the_drive_alone():
+    """Why one k suffices for the default grid (config/README.md): k = 40 N/m with c = 2 N s/m
+    has the ζ = c/(m ω_t) of k = 10 N/m with c = 1 N s/m, its ω_t twice as high, and the same
+    γ_max/ω_t to within the two searches' tolerance; twice the damping at k = 10 N/m does not.
+    The claim is one of scale, so it holds for any settings: quick ones here."""
+    spec = quick_sweep_spec(scan_max=1.0, n_scan=4, xtol=1e-4, rtol=1e-8)
+
+    def scaled(k, c):
+        return sweep.gamma_max(_device(k, c), 0.1, spec).gamma_max / math.sqrt(
+            2 * k / GEOMETRY["m"]
+        )
+
+    same_zeta = scaled(10.0, 1.0)
+    assert scaled(40.0, 2.0) == pytest.approx(same_zeta, abs=2 * spec["xtol"])
+    assert abs(scaled(10.0, 2.0) - same_zeta) > 100 * spec["xtol"]
