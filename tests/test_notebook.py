@@ -311,3 +311,9 @@ def test_the_root_variable_names_the_checkout_over_a_build_record(tmp_path, monk
     assert notebook.defaults("schematics", configfile=mine)[0]["device"]["d"] == 0.3
     monkeypatch.setenv(paths.ROOT_VARIABLE, str(other))
     assert notebook.defaults("schematics", configfile=mine)[0]["device"]["d"] == 0.25
+
+
+def test_each_notebook_is_one_step_and_each_step_one_notebook():
+    """The README's "notebooks/*.py: … one per step": a notebook without a step never runs."""
+    notebooks = sorted(p.name for p in (ROOT / paths.NOTEBOOKS).glob("*.py"))
+    assert notebooks == sorted(Path(step.notebook).name for step in STEPS.values())

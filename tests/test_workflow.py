@@ -146,6 +146,8 @@ def test_snakemake_report_bundles_every_figure_with_its_caption(tiny_build):
 
     with zipfile.ZipFile(tiny_build.root / "report.zip") as bundle:
         names = bundle.namelist()
+        (page,) = [n for n in names if n.endswith("report.html")]
+        page = bundle.read(page).decode()
     for figure in manifest.expected_files():
         if figure.startswith("figures/"):
             assert any(n.endswith(figure.split("/")[-1]) for n in names), figure
@@ -153,6 +155,11 @@ def test_snakemake_report_bundles_every_figure_with_its_caption(tiny_build):
         tiny_build.root / "results/report/captions/phase_portraits_sinusoidal.rst"
     ).read_text()
     assert "Phase portraits" in caption and "{{" not in caption
+    # What the README says the bundle holds besides: the caption itself, the rules, their
+    # code, their parameters and their timings.
+    assert caption.split(":math:")[0].strip() in page  # "Phase portraits of the proof mass under"
+    assert "dual_axis_simulation" in page and "mems_accel.pipeline.notebook" in page
+    assert "single_axis.fidelity_target" in page and '"runtime"' in page
 
 
 # --- dependencies computed from the imports ---------------------------------------------------
