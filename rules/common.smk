@@ -14,7 +14,7 @@ from snakemake.exceptions import WorkflowError
 from mems_accel.pipeline.config import ConfigError, load_layers, load_schema
 from mems_accel.pipeline import deps, float_kernels, paths, warm
 from mems_accel.pipeline import parameters
-from mems_accel.pipeline.notebook import record_build
+from mems_accel.pipeline.notebook import RECORD, record_build
 from mems_accel.pipeline.steps import STEPS, SWEEP_POINT_KEYS, figure_files, inputs_of, priority
 
 CHECKOUT = Path(workflow.basedir)
@@ -48,6 +48,13 @@ try:
     )
 except ConfigError as err:
     raise WorkflowError(str(err)) from None
+# What a notebook opened by hand in this folder reads (mems_accel.pipeline.notebook.defaults):
+# written by each build as it starts its jobs (onstart), and here only where there is none
+# yet, so that a folder whose results are up to date gets one from the build command.  Not
+# rewritten here: a dry run, --report, or the rule graph's own --rulegraph run parses this
+# file too, with a configuration of its own.
+if not RECORD.is_file():
+    record_build(config, CHECKOUT)
 
 
 def source(path):
@@ -166,10 +173,7 @@ onstart:
             f"another build is running in {Path.cwd()} (it holds {lock_path})"
         ) from None
     _BUILD_LOCK.append(handle)
-    # What a notebook opened by hand in this folder reads (mems_accel.pipeline.notebook.defaults).
-    # Here, not at parse time: a dry run, --report, or the rule graph's own --rulegraph run
-    # parses this file too, with a configuration of its own, and builds nothing.
-    record_build(config, CHECKOUT)
+    record_build(config, CHECKOUT)  # this build's configuration, for hand runs (above)
     # None when warm starts are off (MEMS_ACCEL_WARM=off), impossible here, or when too few
     # jobs run here to repay the fork server: jobs start cold.
     fork_server = warm.start_for_build(jobs=_local_warm_jobs())

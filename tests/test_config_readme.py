@@ -72,18 +72,20 @@ def test_values_are_shown_as_in_the_config():
 
 
 def schema_defaults(node, prefix=""):
-    """(dotted key, default) of every key of the schema that states a default."""
+    """(dotted key, default) of every key of the schema that has one: its own, else its
+    section's (the device's k and zeta), as the tables show it."""
+    given = node.get("default", {})
     for key, sub in node.get("properties", {}).items():
         if "properties" in sub:
             yield from schema_defaults(sub, f"{prefix}{key}.")
-        elif "default" in sub:
-            yield f"{prefix}{key}", sub["default"]
+        elif "default" in sub or key in given:
+            yield f"{prefix}{key}", sub.get("default", given.get(key))
 
 
 def test_the_defaults_shown_are_the_values_of_config_yaml():
     """The tables' default column comes from the schema; config/config.yaml is what a build
-    runs with. Every key of the file has a default in the schema, and each is the file's value,
-    but for the device's stiffness and damping, whose alternatives (f0, Q) have none."""
+    runs with. Every key of the file has a default in the schema, and each is the file's
+    value; the device's alternatives f0 and Q have none, and the file sets neither."""
     values = yaml.safe_load((ROOT / paths.CONFIG).read_text())
 
     def at(key):
@@ -94,4 +96,4 @@ def test_the_defaults_shown_are_the_values_of_config_yaml():
 
     defaults = dict(schema_defaults(SCHEMA))
     assert {k: at(k) for k in defaults} == defaults
-    assert set(leaf_keys(values)) - set(defaults) == {"device.k", "device.zeta"}
+    assert set(leaf_keys(values)) == set(defaults)

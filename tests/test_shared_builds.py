@@ -6,6 +6,7 @@ others wait and read what it made.  A maker that fails is reported to every aske
 maker that dies leaves the build to the next asker.
 """
 
+import os
 import subprocess
 import sys
 import textwrap
@@ -97,9 +98,27 @@ def test_collecting_the_tests_starts_no_build(tmp_path):
         assert not (base / "shared-builds").exists(), sorted((base / "shared-builds").iterdir())
 
 
+@pytest.mark.slow  # a run of pytest
+def test_a_session_holding_an_unmarked_test_that_needs_a_shared_build_stops(tmp_path):
+    """The quick suite (``-m "not slow"``) makes no shared build: conftest, loaded as a plugin
+    for a test file of its own, stops the session at collection, naming the test."""
+    (tmp_path / "test_unmarked.py").write_text(
+        "import pytest\n\n\ndef test_quick_but_built(tiny_build):\n    pass\n\n\n"
+        "@pytest.mark.slow\ndef test_slow_and_built(tiny_build):\n    pass\n"
+    )
+    cmd = [sys.executable, "-m", "pytest", "--collect-only", "-q", "-p", "conftest",
+           "-p", "no:cacheprovider", "--rootdir", str(tmp_path), "--basetemp",
+           str(tmp_path / "base"), str(tmp_path / "test_unmarked.py")]  # fmt: skip
+    env = {**os.environ, "PYTHONPATH": os.pathsep.join([str(ROOT / "tests"), str(ROOT / "src")])}
+    proc = subprocess.run(cmd, capture_output=True, text=True, cwd=tmp_path, env=env, timeout=120)
+    out = proc.stdout + proc.stderr
+    assert proc.returncode == pytest.ExitCode.USAGE_ERROR, out[-2000:]
+    assert "lack the slow marker" in out and "test_quick_but_built" in out, out[-2000:]
+    assert "test_slow_and_built" not in out.partition("lack the slow marker")[2], out[-2000:]
+
+
 def test_a_test_that_needs_a_shared_build_without_the_slow_marker_is_named():
-    """The quick suite (``-m "not slow"``) makes no shared build: conftest stops a session
-    holding a test that would."""
+    """The check behind the test above, on stand-ins for pytest's items."""
 
     def item(nodeid, fixtures, slow):
         marker = object() if slow else None

@@ -101,6 +101,21 @@ def test_a_hand_run_for_a_build_folder_gets_the_configuration_it_was_built_with(
 
 
 @pytest.mark.slow
+def test_a_folder_with_nothing_to_do_and_no_record_gets_one_from_the_build_command(
+    tiny_build, tmp_path
+):
+    """A build with nothing to do runs no onstart: the record comes from parsing, where none
+    is yet (a results folder copied without .snakemake/mems_accel, say)."""
+    folder = tmp_path / "copy"
+    shutil.copytree(tiny_build.root, folder, symlinks=True)
+    (folder / notebook.RECORD).unlink()
+    proc = workflow(folder)
+    assert proc.returncode == 0 and scheduled(proc) == set(), proc.stdout[-2000:]
+    record = json.loads((folder / notebook.RECORD).read_text())
+    assert record["config"] == json.loads((tiny_build.root / notebook.RECORD).read_text())["config"]
+
+
+@pytest.mark.slow
 def test_changing_one_parameter_reruns_only_what_depends_on_it(tiny_build):
     proc = workflow(tiny_build.root, "--dry-run", "--config", "linearity={rtol: 2.0e-9}")
     assert proc.returncode == 0, proc.stderr
