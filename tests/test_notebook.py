@@ -317,3 +317,23 @@ def test_each_notebook_is_one_step_and_each_step_one_notebook():
     """The README's "notebooks/*.py: … one per step": a notebook without a step never runs."""
     notebooks = sorted(p.name for p in (ROOT / paths.NOTEBOOKS).glob("*.py"))
     assert notebooks == sorted(Path(step.notebook).name for step in STEPS.values())
+
+
+def test_a_checkout_built_in_place_can_move_with_its_record(tmp_path, monkeypatch):
+    """The record of a build in the checkout names it relative to itself: after the folder
+    moves, a configuration file given is still laid over that checkout's config.yaml."""
+    checkout = tmp_path / "checkout"
+    (checkout / paths.CONFIG).parent.mkdir(parents=True)
+    (checkout / "Snakefile").write_text("")
+    shutil.copy2(ROOT / paths.SCHEMA, checkout / paths.SCHEMA)
+    text = (ROOT / paths.CONFIG).read_text()
+    (checkout / paths.CONFIG).write_text(text.replace("  d: 0.3 ", "  d: 0.25", 1))
+    monkeypatch.delenv(paths.ROOT_VARIABLE, raising=False)
+    monkeypatch.chdir(checkout)
+    notebook.record_build({}, checkout)
+    assert json.loads((checkout / notebook.RECORD).read_text())["checkout"] == "."
+    moved = checkout.rename(tmp_path / "moved")
+    monkeypatch.chdir(moved)
+    mine = tmp_path / "mine.yaml"
+    mine.write_text("device: {h: 1.0}\n")
+    assert notebook.defaults("schematics", configfile=mine)[0]["device"]["d"] == 0.25

@@ -30,11 +30,12 @@ RECORD = Path(".snakemake") / "mems_accel" / "build.json"  # in a build folder: 
 
 def record_build(config, checkout):
     """Note in the build folder (the working directory) the checkout and the configuration
-    this build runs with, for a notebook opened there by hand."""
+    this build runs with, for a notebook opened there by hand.  A checkout inside the folder
+    (a build in place) is noted relative to it, so that the two can move together."""
     from mems_accel.pipeline.results import write_json
 
     RECORD.parent.mkdir(parents=True, exist_ok=True)
-    write_json(RECORD, {"checkout": str(checkout), "config": config})
+    write_json(RECORD, {"checkout": str(paths.relative_if_inside(checkout)), "config": config})
 
 
 def _recorded(start):
@@ -79,7 +80,7 @@ def defaults(name, into_workflow=False, configfile=None, folder=None):
     else:
         build, record = _recorded_in(Path(folder).resolve(), needed=configfile is None)
     named = os.environ.get(paths.ROOT_VARIABLE)
-    root = Path(record["checkout"]) if record and not named else paths.checkout()
+    root = (build / record["checkout"]).resolve() if record and not named else paths.checkout()
     build = build or root
     step = STEPS[name]
     if configfile is not None or record is None:
