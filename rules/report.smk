@@ -54,7 +54,8 @@ rule rulegraph:
         str(paths.RESULTS / "workflow" / "rulegraph.dot"),
     log:
         "logs/rulegraph.log",
-    # First of all: its Snakemake needs no fork server, so it runs while the fork server starts.
+    # Early, after the dual-axis derivation (mems_accel.pipeline.steps.priority): its Snakemake
+    # needs no fork server, so it runs while the fork server starts.
     priority: 10
     # Both ends of the pipe log to the job's log.
     shell:

@@ -284,8 +284,9 @@ def main(argv=None):
     runner, script = notebook_overhead(args.runs)
     text = table(found, runner, script, dual_axis_rhs(args.runs))
     header = (
-        f"# Benchmarks\n\nMedians of {args.runs} runs on {os.cpu_count()} cores, written by "
-        "`.venv/bin/python -m mems_accel.pipeline.bench`.\n\n"
+        f"# Benchmarks\n\nMedians of {args.runs} runs on {os.cpu_count()} cores (the no-op "
+        f"rebuild: {args.runs} after each cold build; the rule times: the last cold build), "
+        "written by `.venv/bin/python -m mems_accel.pipeline.bench`.\n\n"
     )
     out = paths.checkout() / paths.PAPER / "benchmarks.md"
     out.write_text(header + text + kept_history(out))
