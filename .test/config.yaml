@@ -1,5 +1,6 @@
 # The tiny configuration of the workflow tests: every step runs, on few cases and short
-# time grids, so that a whole build takes seconds. Laid over config/config.yaml.
+# time grids, so that a whole build takes well under a minute on two cores. Laid over
+# config/config.yaml.
 single_axis:
   k: [1.0, 100.0]
   lam: [0.5, 5.0]
