@@ -1,5 +1,6 @@
 """The interactive explorer draws what the exact linear range says, and stays out of builds."""
 
+import matplotlib.pyplot as plt
 import numpy as np
 import pytest
 
@@ -28,3 +29,16 @@ def test_the_frequency_slider_spans_the_device(omega0):
     assert 10**low < omega0 < 10**high and 10**value == pytest.approx(omega0)
     # "a tenth to a thousand times its ω₀" (README)
     assert (10**low, 10**high) == pytest.approx((omega0 / 10, omega0 * 1000), rel=1e-12)
+
+
+def test_the_sliders_start_at_the_device_and_span_what_the_readme_says():
+    """The README: the sliders "start at the device's ω₀ and ζ and span a tenth to a thousand
+    times its ω₀"."""
+    omega0, zeta = 2 * np.pi * 12e3, 1 / 6  # the README's CAP-12K
+    sliders = {c.description: c for c in explorer.explore(omega0, zeta).widget.children[:3]}
+    frequency, damping = sliders["ω₀ [rad/s]"], sliders["ζ"]
+    assert frequency.value == pytest.approx(omega0, rel=1e-12) and damping.value == zeta
+    assert (frequency.base**frequency.min, frequency.base**frequency.max) == pytest.approx(
+        (omega0 / 10, omega0 * 1000), rel=1e-12
+    )
+    plt.close("all")
