@@ -163,3 +163,31 @@ def test_the_bode_and_settling_figures_say_they_mark_the_device(report_text):
     text = own(report_text)
     assert has(text, f"The thick black line is {NAME}, 𝜁 = 0.167")
     assert has(text, f"the black square {NAME}, 𝜁 = 0.167")
+
+
+@pytest.mark.slow
+def test_the_readmes_hand_run_command_runs_a_notebook_for_the_device_build(device_build, tmp_path):
+    """The README's jupytext command, with CHECKOUT this checkout and MYDIR a copy of the
+    device build: the notebook reads that build's record (its device) and writes only into
+    MYDIR/scratch."""
+    import json
+    import os
+    import shutil
+    import subprocess
+
+    block = re.search(r"```sh\n(\S*jupytext --set-kernel.*?)```", readme_section(), re.S)
+    mydir = tmp_path / "MYDIR"
+    shutil.copytree(device_build.root, mydir, symlinks=True)
+    before = {p: p.stat().st_mtime_ns for p in mydir.rglob("*") if p.is_file()}
+    command = block.group(1).replace("\\\n", " ")
+    command = command.replace("CHECKOUT", str(ROOT)).replace("MYDIR", str(mydir))
+    env = {k: v for k, v in os.environ.items() if k != "MEMS_ACCEL_ROOT"}
+    proc = subprocess.run(
+        command, shell=True, cwd=tmp_path, env=env, capture_output=True, text=True, timeout=600
+    )
+    assert proc.returncode == 0, proc.stdout[-2000:] + proc.stderr[-2000:]
+    assert (mydir / "scratch" / "frequency_response.ipynb").is_file()
+    numbers = mydir / "scratch" / "results" / "frequency_response" / "numbers.json"
+    assert json.loads(numbers.read_text())["device_name"] == NAME
+    changed = [p for p, t in before.items() if p.stat().st_mtime_ns != t]
+    assert not changed, changed
