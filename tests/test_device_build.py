@@ -12,8 +12,12 @@ device runs again, for this device, on the tiny configuration's short grids (wha
 checked for does not depend on them), and so does the report.
 """
 
+import json
 import math
+import os
 import re
+import shutil
+import subprocess
 
 import numpy as np
 import pytest
@@ -170,11 +174,6 @@ def test_the_readmes_hand_run_command_runs_a_notebook_for_the_device_build(devic
     """The README's jupytext command, with CHECKOUT this checkout and MYDIR a copy of the
     device build: the notebook reads that build's record (its device) and writes only into
     MYDIR/scratch."""
-    import json
-    import os
-    import shutil
-    import subprocess
-
     block = re.search(r"```sh\n(\S*jupytext --set-kernel.*?)```", readme_section(), re.S)
     mydir = tmp_path / "MYDIR"
     shutil.copytree(device_build.root, mydir, symlinks=True)

@@ -292,16 +292,22 @@ def test_a_folder_named_by_hand_must_hold_its_own_build_record(tmp_path, monkeyp
     assert all(Path(p).is_relative_to(ROOT / "notebooks" / "built") for p in inputs.values())
 
 
+def checkout_with_d_of_a_quarter(folder):
+    """A stand-in checkout in `folder`, as `paths.checkout` knows one (a Snakefile and the
+    schema), whose config.yaml differs from this one's only in ``device.d``: 0.25, not 0.3."""
+    (folder / paths.CONFIG).parent.mkdir(parents=True)
+    (folder / "Snakefile").write_text("")
+    shutil.copy2(ROOT / paths.SCHEMA, folder / paths.SCHEMA)
+    text = (ROOT / paths.CONFIG).read_text()
+    assert "  d: 0.3 " in text
+    (folder / paths.CONFIG).write_text(text.replace("  d: 0.3 ", "  d: 0.25", 1))
+    return folder
+
+
 def test_the_root_variable_names_the_checkout_over_a_build_record(tmp_path, monkeypatch):
     """MEMS_ACCEL_ROOT wins over the checkout that the build folder's record names: the
     configuration file given is laid over that checkout's config/config.yaml."""
-    other = tmp_path / "other"
-    (other / paths.CONFIG).parent.mkdir(parents=True)
-    (other / "Snakefile").write_text("")
-    shutil.copy2(ROOT / paths.SCHEMA, other / paths.SCHEMA)
-    text = (ROOT / paths.CONFIG).read_text()
-    assert "  d: 0.3 " in text
-    (other / paths.CONFIG).write_text(text.replace("  d: 0.3 ", "  d: 0.25", 1))
+    other = checkout_with_d_of_a_quarter(tmp_path / "other")
     build = tmp_path / "build"
     monkeypatch.chdir(build.mkdir() or build)
     notebook.record_build({}, ROOT)
@@ -322,12 +328,7 @@ def test_each_notebook_is_one_step_and_each_step_one_notebook():
 def test_a_checkout_built_in_place_can_move_with_its_record(tmp_path, monkeypatch):
     """The record of a build in the checkout names it relative to itself: after the folder
     moves, a configuration file given is still laid over that checkout's config.yaml."""
-    checkout = tmp_path / "checkout"
-    (checkout / paths.CONFIG).parent.mkdir(parents=True)
-    (checkout / "Snakefile").write_text("")
-    shutil.copy2(ROOT / paths.SCHEMA, checkout / paths.SCHEMA)
-    text = (ROOT / paths.CONFIG).read_text()
-    (checkout / paths.CONFIG).write_text(text.replace("  d: 0.3 ", "  d: 0.25", 1))
+    checkout = checkout_with_d_of_a_quarter(tmp_path / "checkout")
     monkeypatch.delenv(paths.ROOT_VARIABLE, raising=False)
     monkeypatch.chdir(checkout)
     notebook.record_build({}, checkout)
