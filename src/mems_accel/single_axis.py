@@ -23,8 +23,7 @@ def amplitude(omega0, lam, gamma, F=1.0):
     Parameterisation: ω₀ and λ (the package's parameterisation).
     """
     omega0, lam = positive("omega0", omega0), nonnegative("lam", lam)
-    F = nonnegative("F", F)
-    gamma = real_array("gamma", gamma)
+    F, gamma = nonnegative("F", F), real_array("gamma", gamma)
     return gamma**2 * F / np.hypot(omega0**2 - gamma**2, 2 * lam * gamma)
 
 
@@ -96,8 +95,7 @@ def response(omega0, lam, gamma, t, F=1.0):
     q, qdot : ndarray, shape(n,)
         Displacement q₁ [m] and velocity q̇₁ [m/s] of the proof mass.
     """
-    gamma = positive("gamma", gamma)
-    t = times("t", t)
+    gamma, t = positive("gamma", gamma), times("t", t)
     q_p, qd_p = steady_state(omega0, lam, gamma, t, F)
     q_p0, qd_p0 = steady_state(omega0, lam, gamma, 0.0, F)
     a, b = -q_p0, -qd_p0  # q_h(0) and q̇_h(0) that cancel the steady state at t = 0
@@ -234,8 +232,7 @@ def gain_crossing(zeta, gain_db=HALF_POWER_DB):
     (array_like) gives γ/ω₀ shaped like it; `gain_db` > 0 is the level above the static gain,
     by default "+3 dB"; at ζ = 0 and +3 dB, γ/ω₀ = √(1 − 1/√2) ≈ 0.541.
     """
-    gain_db = positive("gain_db", gain_db)
-    zeta = nonnegative_array("zeta", zeta)
+    gain_db, zeta = positive("gain_db", gain_db), nonnegative_array("zeta", zeta)
     b, c = 1 - 2 * zeta**2, 1 - 10 ** (-gain_db / 10)  # y² − 2by + c = 0
     disc = b**2 - c
     with np.errstate(invalid="ignore", divide="ignore"):
@@ -281,7 +278,11 @@ def step_error(omega0, lam, t):
     Vectorised over `t` [s]; returns an array shaped like it [1].
     """
     omega0, lam = positive("omega0", omega0), nonnegative("lam", lam)
-    t = real_array("t", t)
+    return _step_error(omega0, lam, real_array("t", t))
+
+
+def _step_error(omega0, lam, t):
+    """:func:`step_error` unchecked: the checks took most of a call in :func:`settling_time`."""
     if 3 * lam**2 >= 4 * omega0**2:  # s ≥ λ/2: p₂ − p₁ = 2s ≥ λ, no cancellation
         s = np.sqrt(lam**2 - omega0**2)
         p1, p2 = omega0**2 / (lam + s), lam + s
@@ -338,10 +339,10 @@ def settling_time(omega0, lam, tol=0.02):
         lo, hi, sign = n * half, (n + 1) * half, (-1) ** n
     else:
         lo, hi, sign = 0.0, 1 / lam, 1
-        while step_error(omega0, lam, hi) > tol:  # slowest decay rate ≥ ω₀²/(2λ)
+        while _step_error(omega0, lam, hi) > tol:  # slowest decay rate ≥ ω₀²/(2λ)
             lo, hi = hi, 2 * hi
     return brentq(
-        lambda x: sign * step_error(omega0, lam, x) - tol,
+        lambda x: sign * _step_error(omega0, lam, x) - tol,
         lo,
         hi,
         xtol=1e-16 / omega0,
