@@ -282,6 +282,16 @@ def _shared_folder(config):
     return (base.parent if hasattr(config, "workerinput") else base) / "shared-builds"
 
 
+def pytest_configure(config):
+    """Let Python cache bytecode (``__pycache__/``, ignored by Git) even where the environment
+    forbids it (PYTHONDONTWRITEBYTECODE, as some containers set): without the cache each
+    pytest-xdist worker rewrites the asserts of every test module again, half of its
+    collection, and each process of a build compiles the package again.  The processes the
+    tests start inherit it."""
+    sys.dont_write_bytecode = False
+    os.environ.pop("PYTHONDONTWRITEBYTECODE", None)
+
+
 def needs(item):
     """The shared builds a test needs, with those they are made from."""
     wanted = {f for f in BUILD_FIXTURES if f in getattr(item, "fixturenames", ())}

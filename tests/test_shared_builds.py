@@ -117,6 +117,27 @@ def test_a_session_holding_an_unmarked_test_that_needs_a_shared_build_stops(tmp_
     assert "test_slow_and_built" not in out.partition("lack the slow marker")[2], out[-2000:]
 
 
+@pytest.mark.slow  # a run of pytest
+def test_the_suite_caches_bytecode_where_the_environment_forbids_it(tmp_path):
+    """With PYTHONDONTWRITEBYTECODE set, conftest, loaded as a plugin for a test file of its
+    own, lets the worker that runs the file write its rewritten bytecode, and a process that
+    the test starts may write its own."""
+    (tmp_path / "test_probe.py").write_text(
+        "import subprocess, sys\n\n\ndef test_probe():\n"
+        "    assert not sys.dont_write_bytecode\n"
+        "    child = [sys.executable, '-c', 'import sys; print(sys.dont_write_bytecode)']\n"
+        "    assert subprocess.run(child, capture_output=True, text=True).stdout == 'False\\n'\n"
+    )
+    cmd = [sys.executable, "-m", "pytest", "-q", "-n", "1", "-p", "conftest",
+           "-p", "no:cacheprovider", "--rootdir", str(tmp_path), "--basetemp",
+           str(tmp_path / "base"), str(tmp_path / "test_probe.py")]  # fmt: skip
+    path = os.pathsep.join([str(ROOT / "tests"), str(ROOT / "src")])
+    env = {**os.environ, "PYTHONPATH": path, "PYTHONDONTWRITEBYTECODE": "1"}
+    proc = subprocess.run(cmd, capture_output=True, text=True, cwd=tmp_path, env=env, timeout=120)
+    assert proc.returncode == 0, (proc.stdout + proc.stderr)[-2000:]
+    assert list((tmp_path / "__pycache__").glob("test_probe.*-pytest-*.pyc"))
+
+
 def test_a_test_that_needs_a_shared_build_without_the_slow_marker_is_named():
     """The check behind the test above, on stand-ins for pytest's items."""
 
