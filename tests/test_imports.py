@@ -157,10 +157,7 @@ def test_a_module_loads_no_package_file_that_its_import_graph_leaves_out():
     more (imports inside functions run only when called)."""
     src = ROOT / "src"
     files = sorted((src / "mems_accel").rglob("*.py"))
-    names = {
-        ".".join(f.relative_to(src).with_suffix("").parts).removesuffix(".__init__"): f
-        for f in files
-    }
+    names = {deps.module_name(f, src): f for f in files}
     proc = subprocess.run(
         [sys.executable, "-c", _LOADED, str(src), json.dumps(sorted(names))],
         capture_output=True,

@@ -33,6 +33,12 @@ def module_file(src, name):
     return None
 
 
+def module_name(path, src):
+    """The dotted name of the package file `path` under `src` (a package: its own name); the
+    inverse of :func:`module_file`."""
+    return ".".join(Path(path).relative_to(src).with_suffix("").parts).removesuffix(".__init__")
+
+
 # Where a build keeps what each source text imports, by the text's SHA-256, so that a parse of
 # the workflow parses again only the files that changed.  Set by the Snakefile.
 CACHE = None
@@ -118,11 +124,6 @@ def imports(path):
     return sorted(p for p in _module_deps(Path(path).resolve()) if p.suffix == ".py")
 
 
-def _module_name(path, src):
-    """The dotted name of the package file `path` under `src` (a package: its own name)."""
-    return ".".join(path.relative_to(src).with_suffix("").parts).removesuffix(".__init__")
-
-
 def _src_of(path):
     """The folder holding the ``mems_accel`` package that `path` belongs to."""
     for parent in Path(path).parents:
@@ -166,7 +167,7 @@ def closure(files, src):
             if src / PACKAGE in f.parents:
                 # The module a rule runs is code of the rule, and so is each package above it,
                 # whose __init__.py Python runs first.
-                todo |= _direct(src, [_module_name(f, src)]) | {f}
+                todo |= _direct(src, [module_name(f, src)]) | {f}
     seen = set()
     while todo:  # each path was built from the resolved `src` (the package holds no symlinks)
         path = todo.pop()
