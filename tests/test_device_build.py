@@ -12,6 +12,7 @@ device runs again, for this device, on the tiny configuration's short grids (wha
 checked for does not depend on them), and so does the report.
 """
 
+import functools
 import json
 import math
 import os
@@ -100,15 +101,22 @@ def readme_section():
 README_NUMBERS = {"nm": "1.73 nm", "µs": "304 µs", "µg/√Hz": "46.5 µg/√Hz"}
 
 
-def test_the_readme_builds_this_device_and_gives_its_numbers_as_computed_here():
-    section = readme_section()
-    block = re.search(r"```yaml\n(.*?)```", section, re.S).group(1)
-    assert yaml.safe_load(block) == DEVICE
-    computed = {
+@functools.cache  # the settling time's solve takes a while
+def computed_numbers():
+    """The three numbers of README_NUMBERS, computed here: the displacement per g, g/ω₀², the
+    settling time and the thermal noise floor √(4 k_B T ω₀/(m Q))/g."""
+    return {
         "nm": G / OMEGA0**2 * 1e9,
         "µs": settling_time() * 1e6,
         "µg/√Hz": math.sqrt(4 * K_B * T * OMEGA0 / (M * Q)) / G * 1e6,
     }
+
+
+def test_the_readme_builds_this_device_and_gives_its_numbers_as_computed_here():
+    section = readme_section()
+    block = re.search(r"```yaml\n(.*?)```", section, re.S).group(1)
+    assert yaml.safe_load(block) == DEVICE
+    computed = computed_numbers()
     for unit, written in README_NUMBERS.items():
         assert f"({written})" in section, written
         assert float(written.split()[0]) == float(f"{computed[unit]:.3g}"), (written, computed)
@@ -120,12 +128,8 @@ def test_a_mems_device_is_built_and_reported_in_its_own_units(report_text):
     assert has(text, NAME)
     for written in README_NUMBERS.values():
         assert has(text, written), written
-    t_s = settling_time() * 1e6
-    assert near(text, "µs", t_s), t_s
-    noise = math.sqrt(4 * K_B * T * OMEGA0 / (M * Q)) / G * 1e6
-    assert near(text, "µg/√Hz", noise), noise
-    per_g = G / OMEGA0**2 * 1e9
-    assert near(text, "nm", per_g), per_g
+    for unit, value in computed_numbers().items():
+        assert near(text, unit, value), (unit, value)
     for toy in ("1 kg", "nine pairs", "75 000"):
         assert toy not in own(text), toy
 
