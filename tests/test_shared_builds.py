@@ -98,6 +98,18 @@ def test_collecting_the_tests_starts_no_build(tmp_path):
         assert not (base / "shared-builds").exists(), sorted((base / "shared-builds").iterdir())
 
 
+def pytest_with_conftest(test_file, *options, **environment):
+    """pytest run on `test_file` alone, in its folder, with this suite's conftest as a plugin
+    and `environment` added to this process's."""
+    folder = test_file.parent
+    cmd = [sys.executable, "-m", "pytest", "-q", *options, "-p", "conftest", "-p",
+           "no:cacheprovider", "--rootdir", str(folder), "--basetemp", str(folder / "base"),
+           str(test_file)]  # fmt: skip
+    path = os.pathsep.join([str(ROOT / "tests"), str(ROOT / "src")])
+    env = {**os.environ, "PYTHONPATH": path, **environment}
+    return subprocess.run(cmd, capture_output=True, text=True, cwd=folder, env=env, timeout=120)
+
+
 @pytest.mark.slow  # a run of pytest
 def test_a_session_holding_an_unmarked_test_that_needs_a_shared_build_stops(tmp_path):
     """The quick suite (``-m "not slow"``) makes no shared build: conftest, loaded as a plugin
@@ -106,11 +118,7 @@ def test_a_session_holding_an_unmarked_test_that_needs_a_shared_build_stops(tmp_
         "import pytest\n\n\ndef test_quick_but_built(tiny_build):\n    pass\n\n\n"
         "@pytest.mark.slow\ndef test_slow_and_built(tiny_build):\n    pass\n"
     )
-    cmd = [sys.executable, "-m", "pytest", "--collect-only", "-q", "-p", "conftest",
-           "-p", "no:cacheprovider", "--rootdir", str(tmp_path), "--basetemp",
-           str(tmp_path / "base"), str(tmp_path / "test_unmarked.py")]  # fmt: skip
-    env = {**os.environ, "PYTHONPATH": os.pathsep.join([str(ROOT / "tests"), str(ROOT / "src")])}
-    proc = subprocess.run(cmd, capture_output=True, text=True, cwd=tmp_path, env=env, timeout=120)
+    proc = pytest_with_conftest(tmp_path / "test_unmarked.py", "--collect-only")
     out = proc.stdout + proc.stderr
     assert proc.returncode == pytest.ExitCode.USAGE_ERROR, out[-2000:]
     assert "lack the slow marker" in out and "test_quick_but_built" in out, out[-2000:]
@@ -128,12 +136,7 @@ def test_the_suite_caches_bytecode_where_the_environment_forbids_it(tmp_path):
         "    child = [sys.executable, '-c', 'import sys; print(sys.dont_write_bytecode)']\n"
         "    assert subprocess.run(child, capture_output=True, text=True).stdout == 'False\\n'\n"
     )
-    cmd = [sys.executable, "-m", "pytest", "-q", "-n", "1", "-p", "conftest",
-           "-p", "no:cacheprovider", "--rootdir", str(tmp_path), "--basetemp",
-           str(tmp_path / "base"), str(tmp_path / "test_probe.py")]  # fmt: skip
-    path = os.pathsep.join([str(ROOT / "tests"), str(ROOT / "src")])
-    env = {**os.environ, "PYTHONPATH": path, "PYTHONDONTWRITEBYTECODE": "1"}
-    proc = subprocess.run(cmd, capture_output=True, text=True, cwd=tmp_path, env=env, timeout=120)
+    proc = pytest_with_conftest(tmp_path / "test_probe.py", "-n", "1", PYTHONDONTWRITEBYTECODE="1")
     assert proc.returncode == 0, (proc.stdout + proc.stderr)[-2000:]
     assert list((tmp_path / "__pycache__").glob("test_probe.*-pytest-*.pyc"))
 
