@@ -7,7 +7,7 @@ import re
 import yaml
 
 from conftest import ROOT
-from mems_accel.pipeline import config_readme, paths
+from mems_accel.pipeline import config_readme, parameters, paths
 
 README = ROOT / paths.SCHEMA.parent / "README.md"
 SCHEMA = json.loads((ROOT / paths.SCHEMA).read_text())
@@ -87,13 +87,6 @@ def test_the_defaults_shown_are_the_values_of_config_yaml():
     runs with. Every key of the file has a default in the schema, and each is the file's
     value; the device's alternatives f0 and Q have none, and the file sets neither."""
     values = yaml.safe_load((ROOT / paths.CONFIG).read_text())
-
-    def at(key):
-        node = values
-        for part in key.split("."):
-            node = node[part]
-        return node
-
     defaults = dict(schema_defaults(SCHEMA))
-    assert {k: at(k) for k in defaults} == defaults
+    assert {k: parameters.value_at(values, k) for k in defaults} == defaults
     assert set(leaf_keys(values)) == set(defaults)
