@@ -126,13 +126,14 @@ def make_rhs(motion="stationary", gamma=1.0, backend="generated", F=REVOLUTION, 
     num = numeric()
 
     def rhs(t, x, p):
-        # Python floats: the math-module forcing is fastest on them.
-        x, p = np.asarray(x, dtype=float), np.asarray(p, dtype=float).tolist()
-        q, u = x[:3].tolist(), x[3:].tolist()
+        # Python floats: the math-module forcing is fastest on them, and one array made from
+        # six of them costs a third of joining the speeds' slice to three.
+        x, p = np.asarray(x, dtype=float).tolist(), np.asarray(p, dtype=float).tolist()
+        q, u = x[:3], x[3:]
         # M is diagonal (generate_numeric checks it): dividing gives the bits of a general
         # solve, np.linalg.solve(M, f), at a fifth of its cost.
-        f, diagonal = num.forcing(q, u, r_of_t(t), p), num.mass_diagonal(p)
-        return np.concatenate((x[3:], [fj / mj for fj, mj in zip(f, diagonal)]))
+        (f1, f2, f3), (m1, m2, m3) = num.forcing(q, u, r_of_t(t), p), num.mass_diagonal(p)
+        return np.array((*u, f1 / m1, f2 / m2, f3 / m3))
 
     return rhs
 
