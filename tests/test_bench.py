@@ -1,5 +1,8 @@
 """The bench's table: what it reports from given timings (the timings themselves are not tested)."""
 
+import re
+
+from conftest import ROOT
 from mems_accel.pipeline import bench
 
 RHS = {"generated": [2e-6], "numpy": [1e-6]}  # per call [s]
@@ -49,3 +52,23 @@ def test_a_rewrite_keeps_the_hand_written_history(tmp_path):
     assert bench.kept_history(path) == "\n## History\n\n- a measurement\n"
     path.write_text("# Benchmarks\n\n| a table without history |\n")
     assert bench.kept_history(path) == ""
+
+
+def test_the_test_suites_are_set_against_their_budgets_only_when_timed():
+    assert "test suite" not in _table([30.0], [])
+    found = bench.Builds(suites={"full suite": [300.0, 280.0, 290.0], "quick suite": [31.0]})
+    lines = bench.table(found, [2.0], [1.0], (RHS, SOLVES, ERRORS)).splitlines()
+    assert "| full suite: `pytest -n auto` | 290.00 | 280.00–300.00 | < 125 |" in lines
+    assert '| quick suite: `pytest -m "not slow" -n auto` | 31.00 | 31.00–31.00 | ≤ 30 |' in lines
+
+
+def test_the_suites_timed_are_the_readmes_test_commands_with_the_budgets_it_states():
+    readme = (ROOT / "README.md").read_text()
+    lines = {
+        line for block in re.findall(r"```sh\n(.*?)```", readme, re.S) for line in block.split("\n")
+    }
+    said = " ".join(readme.split("## Benchmarks")[1].split("## ")[0].split())
+    words = {"<": "under", "≤": "at most"}
+    for command, relation, target in bench.SUITES.values():
+        assert f".venv/bin/{command}" in lines, command
+        assert f"{words[relation]} {target:g} s" in said, (relation, target)

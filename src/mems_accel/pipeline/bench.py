@@ -1,6 +1,6 @@
 """Benchmarks of the pipeline, as medians over repeated runs; writes paper/benchmarks.md.
 
-    python -m mems_accel.pipeline.bench [--runs N] [--skip-cold]
+    python -m mems_accel.pipeline.bench [--runs N] [--skip-cold] [--suites]
 
 Measured: the cold build of a clean copy of the project, with warm starts and with them off
 (their ratio: what the fork server saves), the no-op rebuild, two edits of the inner loop
@@ -9,7 +9,9 @@ build, and the rules each ran), each rule's time
 (Snakemake's ``benchmark:`` files of the cold build), the overhead of running a notebook
 through the project's runner against the same code as a plain script, and the dual-axis
 right-hand side and a full solve, generated code against a hand-written NumPy version, at the
-same accuracy.  Timings on a shared machine are noisy: read the medians and the ratios.
+same accuracy.  With ``--suites``, also the README's two test commands, run in the checkout
+against their budgets (the whole suite takes minutes a run).  Timings on a shared machine are
+noisy: read the medians and the ratios.
 """
 
 import argparse
@@ -17,6 +19,7 @@ import csv
 import json
 import os
 import re
+import shlex
 import shutil
 import statistics
 import subprocess
@@ -32,6 +35,11 @@ from mems_accel.pipeline import manifest, paths, warm
 
 TARGETS = {"cold build": 30.0, "no-op rebuild": 2.0, "notebook overhead": 1.5}  # seconds
 EDIT_TARGET = 0.35  # an inner-loop edit to a new PDF, as a fraction of the cold build
+# The README's two test commands (after `.venv/bin/`), run in the checkout, with their budgets.
+SUITES = {
+    "full suite": ("pytest -n auto", "<", 125.0),
+    "quick suite": ('pytest -m "not slow" -n auto', "≤", 30.0),
+}
 WARM_OFF = f"warm starts off (`{warm.VARIABLE}={warm.OFF}`: every job starts cold)"
 EMPTY_NOTEBOOK = '# %% tags=["parameters"]\nparams, inputs, outputs = {}, {}, {}\n\n# %%\nx = 1\n'
 
@@ -53,6 +61,7 @@ class Builds:
     noop: list = field(default_factory=list)
     rules: dict = field(default_factory=dict)  # rule -> seconds, in the last warm cold build
     edits: dict = field(default_factory=dict)  # edit -> {"seconds": [...], "ran": [...]}
+    suites: dict = field(default_factory=dict)  # SUITES label -> seconds
 
 
 SNAKEMAKE = [sys.executable, "-m", "snakemake", "--cores", "2"]
@@ -117,6 +126,30 @@ def builds(runs):
                 found.cold_off.append(seconds)
             shutil.rmtree(tmp)
     return found
+
+
+def suite_times(runs):
+    """Seconds of each of SUITES's commands in the checkout, `runs` times, in turns."""
+    times = {label: [] for label in SUITES}
+    for _ in range(runs):
+        for label, (command, _, _) in SUITES.items():
+            pytest = [sys.executable, "-m", *shlex.split(command)]
+            times[label].append(_wall(pytest, paths.checkout()))
+    return times
+
+
+def _suite_rows(suites):
+    if not suites:
+        return []
+    lines = ["", "| test suite (the README's command) | median [s] | min–max [s] | target [s] |"]
+    lines.append("|---|---:|---:|---:|")
+    for label, xs in suites.items():
+        command, relation, target = SUITES[label]
+        lines.append(
+            f"| {label}: `{command}` | {_med(xs):.2f} | {min(xs):.2f}–{max(xs):.2f} "
+            f"| {relation} {target:g} |"
+        )
+    return lines
 
 
 def _rule_times(folder):
@@ -252,6 +285,7 @@ def table(found, runner, script, rhs):
         f"| {_med(solves['generated']) / _med(solves['numpy']):.2f} |",
         f"| max error against rtol 1e-13 | {errors['generated']:.1e} | {errors['numpy']:.1e} | |",
     ]
+    lines += _suite_rows(found.suites)
     lines += _inner_loop_rows(found)
     lines += _warm_against_cold(found.cold, found.cold_off)
     if found.rules:
@@ -277,16 +311,22 @@ def main(argv=None):
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--runs", type=int, default=3, help="repetitions of each measurement")
     parser.add_argument("--skip-cold", action="store_true", help="leave out the build measurements")
+    parser.add_argument(
+        "--suites", action="store_true", help="time the README's two test commands too (minutes)"
+    )
     args = parser.parse_args(argv)
     if args.runs < 1:
         parser.error("`--runs` must be at least 1")
     found = Builds() if args.skip_cold else builds(args.runs)
+    if args.suites:  # after the builds, whose copies the suite would compete with for the cores
+        found.suites = suite_times(args.runs)
     runner, script = notebook_overhead(args.runs)
     text = table(found, runner, script, dual_axis_rhs(args.runs))
     header = (
         f"# Benchmarks\n\nMedians of {args.runs} runs on {os.cpu_count()} cores (the no-op "
         f"rebuild: {args.runs} after each cold build; the rule times: the last cold build), "
-        "written by `.venv/bin/python -m mems_accel.pipeline.bench`.\n\n"
+        f"written by `.venv/bin/python -m mems_accel.pipeline.bench{' --suites' * args.suites}`."
+        "\n\n"
     )
     out = paths.checkout() / paths.PAPER / "benchmarks.md"
     out.write_text(header + text + kept_history(out))
