@@ -318,7 +318,7 @@ def main(argv=None):
     if args.runs < 1:
         parser.error("`--runs` must be at least 1")
     found = Builds() if args.skip_cold else builds(args.runs)
-    if args.suites:  # after the builds, whose copies the suite would compete with for the cores
+    if args.suites:
         found.suites = suite_times(args.runs)
     runner, script = notebook_overhead(args.runs)
     text = table(found, runner, script, dual_axis_rhs(args.runs))
