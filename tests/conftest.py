@@ -41,6 +41,11 @@ TINY = ROOT / paths.TEST_CONFIG
 LOOPBACK_PROXY = "http://127.0.0.1:9"  # the discard port: nothing listens, nothing leaves
 
 
+def readme_blocks(language):
+    """The README's code blocks in `language` ("python", "sh"), each as its text."""
+    return re.findall(rf"```{language}\n(.*?)```", (ROOT / "README.md").read_text(), re.S)
+
+
 def run(cmd, cwd=ROOT, env=None, timeout=600):
     """Run `cmd` in `env` (default: this process's environment); return it with text output."""
     return subprocess.run(

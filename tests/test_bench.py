@@ -1,8 +1,6 @@
 """The bench's table: what it reports from given timings (the timings themselves are not tested)."""
 
-import re
-
-from conftest import ROOT
+from conftest import ROOT, readme_blocks
 from mems_accel.pipeline import bench
 
 RHS = {"generated": [2e-6], "numpy": [1e-6]}  # per call [s]
@@ -64,9 +62,7 @@ def test_the_test_suites_are_set_against_their_budgets_only_when_timed():
 
 def test_the_suites_timed_are_the_readmes_test_commands_with_the_budgets_it_states():
     readme = (ROOT / "README.md").read_text()
-    lines = {
-        line for block in re.findall(r"```sh\n(.*?)```", readme, re.S) for line in block.split("\n")
-    }
+    lines = {line for block in readme_blocks("sh") for line in block.split("\n")}
     said = " ".join(readme.split("## Benchmarks")[1].split("## ")[0].split())
     words = {"<": "under", "≤": "at most"}
     for command, relation, target in bench.SUITES.values():

@@ -1,18 +1,12 @@
 """The README's Python examples run as written, and say what they show."""
 
-import re
-
 import numpy as np
 
-from conftest import ROOT
-
-
-def python_blocks():
-    return re.findall(r"```python\n(.*?)```", (ROOT / "README.md").read_text(), re.S)
+from conftest import ROOT, readme_blocks
 
 
 def test_every_python_example_of_the_readme_runs_in_a_fresh_namespace():
-    blocks = python_blocks()
+    blocks = readme_blocks("python")
     assert len(blocks) == 2, len(blocks)
     for block in blocks:
         exec(compile(block, "README.md", "exec"), {})
@@ -20,7 +14,7 @@ def test_every_python_example_of_the_readme_runs_in_a_fresh_namespace():
 
 def test_the_old_call_gives_the_records_call_bits():
     """ "The old calls, with the fields one by one, still work and give the same bits"."""
-    (example,) = [b for b in python_blocks() if "same = " in b]
+    (example,) = [b for b in readme_blocks("python") if "same = " in b]
     names = {}
     exec(compile(example, "README.md", "exec"), names)
     run, same = names["run"], names["same"]
