@@ -110,6 +110,30 @@ def test_a_page_that_would_load_from_the_network_is_not_written(tmp_path):
     assert not (tmp_path / "x.html").exists()
 
 
+# A step's end as the fork server's child ends it (mems_accel.pipeline.warm._child): the exit
+# handlers, then os._exit.  A full garbage collection among them is printed.
+EXIT_AFTER_A_NOTEBOOK = """
+import atexit, gc, os, nbformat
+from mems_accel.pipeline import shell
+shell.run(nbformat.v4.new_notebook(cells=[nbformat.v4.new_code_cell("x = [1] * 10")]))
+gc.callbacks.append(
+    lambda phase, info: phase == "start" and info["generation"] == 2 and print("full collection")
+)
+atexit._run_exitfuncs()
+print("exited", flush=True)
+os._exit(0)
+"""
+
+
+@pytest.mark.slow  # a second: the full suite runs it
+def test_a_steps_exit_runs_no_full_garbage_collection():
+    """IPython's own exit handler empties the namespace and collects every loaded library's
+    objects, a tenth of a second a step that is about to end: the step's shell drops it."""
+    proc = run([sys.executable, "-c", EXIT_AFTER_A_NOTEBOOK])
+    assert proc.returncode == 0, proc.stderr[-3000:]
+    assert proc.stdout == "exited\n"
+
+
 @pytest.mark.slow  # over a second: the full suite runs it
 def test_a_cell_that_runs_too_long_fails_the_step(tmp_path):
     source = tmp_path / "slow.py"

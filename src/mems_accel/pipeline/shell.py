@@ -7,6 +7,7 @@ inline backend, and streams, displays, results and errors become the notebook's 
 the order they appear.
 """
 
+import atexit
 import base64
 import contextlib
 import io
@@ -110,7 +111,11 @@ def _shell():
         return shell
     config = Config()
     config.HistoryManager.enabled = False  # no history database outside the build folder
-    return _Shell.instance(config=config)
+    shell = _Shell.instance(config=config)
+    # At exit IPython would empty the namespace, which runs a full garbage collection of
+    # every loaded library (a tenth of a second a step), and close the history, which is off.
+    atexit.unregister(shell.atexit_operations)
+    return shell
 
 
 def run(nb, timeout=600):
