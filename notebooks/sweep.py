@@ -24,7 +24,7 @@ params, inputs, outputs = defaults("sweep")
 import numpy as np
 
 from mems_accel import linearity
-from mems_accel.figures import style
+from mems_accel.figures import plotting, style
 from mems_accel.pipeline.results import counted, fixed, read_json, sci, write_json
 from mems_accel.pipeline.tables import (
     NO_VALUE,
@@ -181,21 +181,7 @@ ax_z.plot(
     lw=1.0,
     label="single axis, exact",
 )
-colors = {F: f"C{i % 10}" for i, F in enumerate(drives)}
-broken_found = [point for point in broken if point["gamma_max_dual"] is not None]
-for group, marker, size in ((physical, "o", 4), (broken_found, "x", 6)):
-    for point in group:
-        ratio = point["gamma_max_dual"] / point["omega_t"]
-        ax_z.plot(point["zeta"], ratio, marker, color=colors[point["F"]], ms=size)
-for F in drives:
-    ax_z.plot([], [], "o", color=colors[F], ms=4, label=f"$F/h = {F / h:g}$")
-for point in below_scan:  # the range ends below the scan: an upper bound, drawn as "▽"
-    bound = point["gamma_max_upper_bound"] / point["omega_t"]
-    ax_z.plot(point["zeta"], bound, "v", color=colors[point["F"]], ms=5, mfc="none")
-if broken:
-    ax_z.plot([], [], "x", color="0.3", label="model broken down")
-if below_scan:
-    ax_z.plot([], [], "v", color="0.3", mfc="none", label="below the scan (upper bound)")
+plotting.sweep_points(ax_z, physical, broken, below_scan, {F: f"$F/h = {F / h:g}$" for F in drives})
 ax_z.set_xlabel(r"$\zeta = c/(m\,\omega_t)$ [1]")
 ax_z.set_ylabel(r"$\gamma_\mathrm{max}/\omega_t$ [1]")
 ax_z.legend(fontsize=6)

@@ -86,3 +86,29 @@ def dual_axis_phase_portraits(result, width=7.2, height=2.6):
         note(axes[0], f"model breaks down at\nt = {result.breakdown_time:.3g} s (grey)")
     fig.tight_layout()
     return fig
+
+
+def sweep_points(ax, physical, broken, below_scan, drives):
+    """The sweep's grid points on the panel of γ_max/ω_t against ζ, one colour per drive:
+    `drives` maps each drive F [m] to its legend text, in the legend's order.
+
+    A point with γ_max is a dot (`physical`) or, where the model broke down, a cross
+    (`broken`; those without γ_max have nothing to draw).  A point whose range ends below
+    the scan (`below_scan`) is an open "▽" at the lowest scanned γ: an upper bound.  The
+    legend explains the colours, and the cross and the "▽" where there are any.
+    """
+    colors = {F: f"C{i % 10}" for i, F in enumerate(drives)}
+    broken_found = [point for point in broken if point["gamma_max_dual"] is not None]
+    for group, marker, size in ((physical, "o", 4), (broken_found, "x", 6)):
+        for point in group:
+            ratio = point["gamma_max_dual"] / point["omega_t"]
+            ax.plot(point["zeta"], ratio, marker, color=colors[point["F"]], ms=size)
+    for F, label in drives.items():
+        ax.plot([], [], "o", color=colors[F], ms=4, label=label)
+    for point in below_scan:
+        bound = point["gamma_max_upper_bound"] / point["omega_t"]
+        ax.plot(point["zeta"], bound, "v", color=colors[point["F"]], ms=5, mfc="none")
+    if broken:
+        ax.plot([], [], "x", color="0.3", label="model broken down")
+    if below_scan:
+        ax.plot([], [], "v", color="0.3", mfc="none", label="below the scan (upper bound)")
