@@ -15,6 +15,7 @@ import sys
 from pathlib import Path
 
 import matplotlib.pyplot as plt
+from matplotlib.layout_engine import PlaceHolderLayoutEngine
 
 from mems_accel.files import atomic_write
 
@@ -30,6 +31,10 @@ _NO_METADATA = {
 def savefig(fig, path):
     """Write `fig` to `path` without run-specific metadata, atomically; return the path."""
     path = Path(path)
+    if isinstance(fig.get_layout_engine(), PlaceHolderLayoutEngine):
+        # What tight_layout() leaves: an engine that lays nothing out, yet with any engine
+        # savefig draws the whole figure once more, unrendered, before drawing it.
+        fig.set_layout_engine(None)
     buffer = io.BytesIO()
     fig.savefig(
         buffer,
