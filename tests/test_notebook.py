@@ -111,11 +111,13 @@ def test_a_page_that_would_load_from_the_network_is_not_written(tmp_path):
 
 
 # A step's end as the fork server's child ends it (mems_accel.pipeline.warm._child): the exit
-# handlers, then os._exit.  A full garbage collection among them is printed.
+# handlers, then os._exit.  A full garbage collection among them is printed.  The cell leaves
+# a file open with its text still in the buffer.
 EXIT_AFTER_A_NOTEBOOK = """
-import atexit, gc, os, nbformat
+import atexit, gc, os, sys, nbformat
 from mems_accel.pipeline import shell
-shell.run(nbformat.v4.new_notebook(cells=[nbformat.v4.new_code_cell("x = [1] * 10")]))
+cell = f"log = open({sys.argv[1]!r}, 'w')\\nlog.write('kept')"
+shell.run(nbformat.v4.new_notebook(cells=[nbformat.v4.new_code_cell(cell)]))
 gc.callbacks.append(
     lambda phase, info: phase == "start" and info["generation"] == 2 and print("full collection")
 )
@@ -126,12 +128,17 @@ os._exit(0)
 
 
 @pytest.mark.slow  # a second: the full suite runs it
-def test_a_steps_exit_runs_no_full_garbage_collection():
-    """IPython's own exit handler empties the namespace and collects every loaded library's
-    objects, a tenth of a second a step that is about to end: the step's shell drops it."""
-    proc = run([sys.executable, "-c", EXIT_AFTER_A_NOTEBOOK])
+def test_a_steps_exit_closes_what_the_cells_left_open_without_a_full_garbage_collection(
+    tmp_path,
+):
+    """IPython's own exit handler drops the notebook's names, then collects every loaded
+    library's objects, a tenth of a second a step that is about to end: the step's shell
+    drops the names alone."""
+    log = tmp_path / "log.txt"
+    proc = run([sys.executable, "-c", EXIT_AFTER_A_NOTEBOOK, str(log)])
     assert proc.returncode == 0, proc.stderr[-3000:]
     assert proc.stdout == "exited\n"
+    assert log.read_text() == "kept"
 
 
 @pytest.mark.slow  # over a second: the full suite runs it

@@ -112,10 +112,21 @@ def _shell():
     config = Config()
     config.HistoryManager.enabled = False  # no history database outside the build folder
     shell = _Shell.instance(config=config)
-    # At exit IPython would empty the namespace, which runs a full garbage collection of
-    # every loaded library (a tenth of a second a step), and close the history, which is off.
+    # IPython's exit handler ends with a full garbage collection of every loaded library, a
+    # tenth of a second a step, and closes the history, which is off.  The step keeps only
+    # the part it needs: its names are dropped before the process ends, as IPython drops them.
     atexit.unregister(shell.atexit_operations)
+    atexit.register(_drop_names, shell)
     return shell
+
+
+def _drop_names(shell):
+    """Drop the names the cells made, as IPython's exit handler does, so that what only they
+    hold is finalized: a file a cell left open is flushed and closed before a warm start's
+    ``os._exit``.  The names Python needs to finalize objects stay."""
+    names = shell.user_global_ns
+    for name in set(names) - {"__builtin__", "__builtins__", "__name__"}:
+        del names[name]
 
 
 def run(nb, timeout=600):
