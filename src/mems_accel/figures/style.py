@@ -9,6 +9,7 @@ code and the pinned packages alone.  In a notebook the saved PNG itself is shown
 cell, so what a reader sees there is the file, drawn once; in a script the figure stays open.
 """
 
+import contextlib
 import io
 import os
 import sys
@@ -29,21 +30,43 @@ _NO_METADATA = {
 
 
 def savefig(fig, path):
-    """Write `fig` to `path` without run-specific metadata, atomically; return the path."""
+    """Write `fig` to `path` without run-specific metadata, atomically; return the path.
+
+    A figure laid out by ``tight_layout()`` is saved without its layout engine, which is put
+    back afterwards (:func:`_drawn_once`)."""
     path = Path(path)
-    if isinstance(fig.get_layout_engine(), PlaceHolderLayoutEngine):
-        # What tight_layout() leaves: an engine that lays nothing out, yet with any engine
-        # savefig draws the whole figure once more, unrendered, before drawing it.
-        fig.set_layout_engine(None)
     buffer = io.BytesIO()
-    fig.savefig(
-        buffer,
-        format=path.suffix.lstrip(".").lower(),
-        metadata=_NO_METADATA.get(path.suffix.lower(), {}),
-    )
+    with _drawn_once(fig):
+        fig.savefig(
+            buffer,
+            format=path.suffix.lstrip(".").lower(),
+            metadata=_NO_METADATA.get(path.suffix.lower(), {}),
+        )
     atomic_write(path, buffer.getvalue())
     _show_saved(fig, path, buffer.getvalue())
     return path
+
+
+@contextlib.contextmanager
+def _drawn_once(fig):
+    """`fig` without the engine that ``tight_layout()`` leaves, for as long as it is saved.
+
+    That engine lays nothing out, yet with any engine Matplotlib's ``savefig`` draws the whole
+    figure once more, unrendered, before drawing it.  The rc settings are held off while it
+    is removed: with ``figure.autolayout`` or ``figure.constrained_layout.use`` on, "no
+    engine" would be a new engine of that kind, which would lay the figure out again.
+    """
+    engine = fig.get_layout_engine()
+    if not isinstance(engine, PlaceHolderLayoutEngine):
+        yield
+        return
+    no_layout = {"figure.autolayout": False, "figure.constrained_layout.use": False}
+    with plt.rc_context(no_layout):
+        fig.set_layout_engine(None)
+    try:
+        yield
+    finally:
+        fig.set_layout_engine(engine)  # it keeps a colorbar's layout from being changed
 
 
 def _show_saved(fig, path, data):
