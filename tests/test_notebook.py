@@ -131,9 +131,9 @@ os._exit(0)
 def test_a_steps_exit_closes_what_the_cells_left_open_without_a_full_garbage_collection(
     tmp_path,
 ):
-    """IPython's own exit handler drops the notebook's names, then collects every loaded
-    library's objects, a tenth of a second a step that is about to end: the step's shell
-    drops the names alone."""
+    """IPython's own exit handler drops the notebook's names, and with an output cache it
+    then collects every loaded library's objects, a tenth of a second a step that is about
+    to end: the step's shell keeps no output cache."""
     log = tmp_path / "log.txt"
     proc = run([sys.executable, "-c", EXIT_AFTER_A_NOTEBOOK, str(log)])
     assert proc.returncode == 0, proc.stderr[-3000:]

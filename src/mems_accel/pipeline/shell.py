@@ -7,7 +7,6 @@ inline backend, and streams, displays, results and errors become the notebook's 
 the order they appear.
 """
 
-import atexit
 import base64
 import contextlib
 import io
@@ -111,22 +110,11 @@ def _shell():
         return shell
     config = Config()
     config.HistoryManager.enabled = False  # no history database outside the build folder
-    shell = _Shell.instance(config=config)
-    # IPython's exit handler ends with a full garbage collection of every loaded library, a
-    # tenth of a second a step, and closes the history, which is off.  The step keeps only
-    # the part it needs: its names are dropped before the process ends, as IPython drops them.
-    atexit.unregister(shell.atexit_operations)
-    atexit.register(_drop_names, shell)
-    return shell
-
-
-def _drop_names(shell):
-    """Drop the names the cells made, as IPython's exit handler does, so that what only they
-    hold is finalized: a file a cell left open is flushed and closed before a warm start's
-    ``os._exit``.  The names Python needs to finalize objects stay."""
-    names = shell.user_global_ns
-    for name in set(names) - {"__builtin__", "__builtins__", "__name__"}:
-        del names[name]
+    # No output cache (Out, _1, ...): the notebooks read none, and with one IPython's reset,
+    # which its exit handler runs, ends in a full garbage collection of every loaded library,
+    # a tenth of a second a step about to end.
+    config.InteractiveShell.cache_size = 0
+    return _Shell.instance(config=config)
 
 
 def run(nb, timeout=600):
