@@ -68,8 +68,8 @@ def near(text, unit, expected):
 
 def loose(text):
     """`text` without its hyphens, one space between words: the PDF's text gives a hyphen, and
-    a word broken at a line's end, as a soft hyphen (U+00AD), so phrases are compared so."""
-    return " ".join(re.sub(r"[\u00ad-]", "", re.sub(r"\u00ad\s+", "", text)).split())
+    a word broken at a line's end (PDFium marks the break U+FFFE), so phrases are compared so."""
+    return " ".join(re.sub(r"[\ufffe\u00ad-]", "", re.sub(r"[\ufffe\u00ad]\s+", "", text)).split())
 
 
 def has(text, phrase):
@@ -78,10 +78,12 @@ def has(text, phrase):
 
 @pytest.fixture(scope="module")
 def report_text(device_build):
-    """The device's report as text, :func:`loose`."""
-    from pdfminer.high_level import extract_text
+    """The device's report as text, :func:`loose`: PDFium's own text of each page, not the
+    guard's reading of its glyphs."""
+    import pypdfium2 as pdfium
 
-    return loose(extract_text(device_build.root / "paper" / "report.pdf"))
+    document = pdfium.PdfDocument(device_build.root / "paper" / "report.pdf")
+    return loose("\n".join(page.get_textpage().get_text_range() for page in document))
 
 
 def own(text):

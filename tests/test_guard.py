@@ -133,18 +133,32 @@ def test_the_guard_knows_the_template_margins():
     assert (float(x), float(y)) == guard.PAGE_MARGINS_CM
 
 
-def test_pages_read_in_parallel_give_the_same_findings(tmp_path):
-    import multiprocessing
-    from concurrent.futures import ProcessPoolExecutor
+def test_a_ligature_and_a_math_letter_are_one_glyph_each(tmp_path):
+    """One glyph prints "ffi" and PDFium gives it three characters in one box; a math italic
+    letter is two UTF-16 halves.  Read as separate glyphs, each would be printed over itself.
+    The italic F's subscript sits under its overhang: their ink does not meet."""
+    found, _ = guard.glyphs(pdf("The office of fifty. $F_i \\/ F_(i+1)$\n", tmp_path))
+    chars = [g.char for g in found]
+    assert "ffi" in chars and chars.count("𝐹") == 2 and "\ud835" not in "".join(chars)
+    assert "office" in guard.page_text(found)
+    assert guard.check_pdf(pdf("The office of fifty. $F_i \\/ F_(i+1)$\n", tmp_path)) == []
 
-    body = (
-        "Some $x$ leaked here: a \\$ sign.\n#pagebreak()\n"
-        "#place(dx: 1cm, dy: 1cm)[Hello]\n#place(dx: 1.1cm, dy: 1.05cm)[World]\n#pagebreak()\n"
-        "#place(dx: -2cm, dy: 1cm)[margin]\n#pagebreak()\nA clean last page.\n"
-    )
-    document = pdf(body, tmp_path)
-    serial = guard.check_pdf(document)
-    with ProcessPoolExecutor(2, mp_context=multiprocessing.get_context("fork")) as pool:
-        parallel = guard.check_pdf(document, executor=pool)
-    assert parallel == serial
-    assert {f.where for f in serial} == {"PDF page 1", "PDF page 2", "PDF page 3"}
+
+def test_a_word_broken_at_a_line_end_reads_with_its_hyphen(tmp_path):
+    words = "the accelerometer characterises displacements of its suspended proof mass " * 3
+    body = f'#set text(lang: "en", hyphenate: true)\n#block(width: 3cm)[{words}]\n'
+    text = guard.page_text(guard.glyphs(pdf(body, tmp_path))[0])
+    assert re.search(r"[A-Za-z]-\n[a-z]", text), text[:400]
+
+
+def test_glyphs_print_over_each_other_only_where_their_ink_meets():
+    """The report's italic F and the subscript i tucked under its overhang (PDF page 23 of a
+    build): the F's box reaches over the i's middle, its ink does not."""
+    F = guard.Glyph(1, "𝐹", 79.88, 186.31, 87.77, 196.81, ink=(80.28, 188.35, 87.77, 195.59))
+    i = guard.Glyph(1, "𝑖", 85.48, 184.33, 88.45, 191.68, ink=(85.82, 185.69, 88.05, 190.70))
+    assert guard.overprinted([F, i]) == []
+    by_box = [guard.Glyph(*(getattr(g, f) for f in ("page", "char", "x0", "y0", "x1", "y1")))
+              for g in (F, i)]  # fmt: skip
+    assert [f.kind for f in guard.overprinted(by_box)] == ["glyphs printed over each other"]
+    over = guard.Glyph(1, "x", 84.0, 186.0, 88.0, 196.0, ink=(84.5, 189.0, 87.5, 195.0))
+    assert [f.kind for f in guard.overprinted([F, over])] == ["glyphs printed over each other"]

@@ -4,7 +4,7 @@ Images are compared as matplotlib's image tests and pytest-mpl compare them
 (:func:`matplotlib.testing.compare.compare_images`): by the RMS of the difference of their
 RGB(A) values, on the 0-255 scale; an animation frame by frame.  The report PDF is compared by
 the text it prints: its glyphs in content order, page by page, as the typography guard reads
-them (pdfminer.six).
+them (PDFium, through pypdfium2).
 
 Each comparison returns a :class:`Diff`: the lines to print and whether the difference is
 within the tolerance it was given.  Without one (``tolerance=None``: byte-exact) nothing is.

@@ -2,14 +2,14 @@
 
 The report build runs :func:`check` on the PDF and the HTML before writing either, and fails
 on any finding.  Text checks read what a reader reads: the PDF's glyphs in reading order and
-the HTML's text outside typeset math.  Layout checks read the glyph boxes of every PDF page
-(pdfminer.six): no glyph may lie outside the text block (an equation or a table that
-overflows the margins) and no two glyphs may be printed over each other (overlapping cells,
-an equation number over its equation).
+the HTML's text outside typeset math.  Layout checks read the glyphs of every PDF page
+(PDFium, through pypdfium2): no glyph may lie outside the text block (an equation or a table
+that overflows the margins) and no two glyphs may be printed over each other (overlapping
+cells, an equation number over its equation).
 """
 
+import ctypes
 import html as htmlmod
-import io
 import re
 from dataclasses import dataclass
 from html.parser import HTMLParser
@@ -109,7 +109,12 @@ class Finding:
 
 @dataclass(frozen=True)
 class Glyph:
-    """One printed character; box (x0, y0, x1, y1) in points from the page's lower left."""
+    """One printed glyph and the text it stands for, in points from the page's lower left.
+
+    Its box (x0, y0, x1, y1) runs from the pen's position to the end of the glyph, and from
+    the font's descent to its ascent: the lines of text are read from these.  `ink` is the
+    box of what the glyph paints: the layout checks read that.
+    """
 
     page: int
     char: str
@@ -117,11 +122,17 @@ class Glyph:
     y0: float
     x1: float
     y1: float
+    ink: tuple = None  # (x0, y0, x1, y1); None: the box
+
+    def box(self):
+        return self.x0, self.y0, self.x1, self.y1
 
     def core(self):
-        """The middle of the box, where the glyph's ink is whatever the font's side bearings."""
-        dx, dy = 0.2 * (self.x1 - self.x0), 0.3 * (self.y1 - self.y0)
-        return self.x0 + dx, self.y0 + dy, self.x1 - dx, self.y1 - dy
+        """The middle of the ink's box: two glyphs whose cores meet print over each other,
+        while neighbours that kerning or an italic's overhang brings close do not."""
+        x0, y0, x1, y1 = self.ink or self.box()
+        dx, dy = 0.2 * (x1 - x0), 0.3 * (y1 - y0)
+        return x0 + dx, y0 + dy, x1 - dx, y1 - dy
 
 
 def text_findings(text, where):
@@ -175,46 +186,54 @@ def html_text(page):
     return htmlmod.unescape("".join(parser.parts))
 
 
-def glyphs(pdf, pages=None):
+def glyphs(pdf):
     """Every glyph of the PDF (bytes), page by page in content order; and the page sizes.
 
-    With `pages` (a set of page numbers, from 1), only those pages' glyphs; the sizes are
-    those of every page.  The pages are interpreted without pdfminer's layout analysis
-    (grouping glyphs into lines and boxes), which the checks do not use and which took a fifth
-    of the time.
+    Read with PDFium (pypdfium2), which keeps one character for each Unicode code unit: the
+    two halves of a character beyond U+FFFF (math italic) are joined here, and so are the
+    characters that one glyph prints (a ligature such as "fi", a letter and its variation
+    selector), which share one box.  PDFium writes a hyphen that breaks a word at the end of
+    a line as U+0002; it is the soft hyphen here, as the PDF's text has it.
     """
-    from pdfminer.converter import PDFPageAggregator
-    from pdfminer.layout import LTChar
-    from pdfminer.pdfinterp import PDFPageInterpreter, PDFResourceManager
-    from pdfminer.pdfpage import PDFPage
+    import pypdfium2 as pdfium
+    import pypdfium2.raw as raw
 
+    document = pdfium.PdfDocument(pdf)
     found, sizes = [], []
-
-    def walk(obj, n):
-        if isinstance(obj, LTChar):
-            found.append(Glyph(n, obj.get_text(), obj.x0, obj.y0, obj.x1, obj.y1))
-        for child in getattr(obj, "_objs", None) or ():
-            walk(child, n)
-
-    resources = PDFResourceManager(caching=True)
-    device = PDFPageAggregator(resources, laparams=None)
-    interpreter = PDFPageInterpreter(resources, device)
-    for n, page in enumerate(PDFPage.get_pages(io.BytesIO(pdf)), start=1):
-        x0, y0, x1, y1 = page.mediabox
-        sizes.append((x1 - x0, y1 - y0))
-        if pages is None or n in pages:
-            interpreter.process_page(page)
-            walk(device.get_result(), n)
+    try:
+        for n, page in enumerate(document, start=1):
+            sizes.append(tuple(page.get_size()))
+            textpage = page.get_textpage()
+            found += _page_glyphs(raw, textpage.raw, textpage.count_chars(), n)
+            textpage.close()
+            page.close()
+    finally:
+        document.close()
     return found, sizes
 
 
-def glyphs_in_parallel(pdf, executor, parts=2):
-    """:func:`glyphs` with the pages shared among `parts` calls on `executor` (processes)."""
-    _, sizes = glyphs(pdf, pages=set())
-    shares = [set(range(1 + i, len(sizes) + 1, parts)) for i in range(parts)]
-    found = [g for job in [executor.submit(glyphs, pdf, share) for share in shares]
-             for g in job.result()[0]]  # fmt: skip
-    return sorted(found, key=lambda g: g.page), sizes  # stable: content order within a page
+def _page_glyphs(raw, textpage, count, n):
+    """The glyphs of page `n` from its PDFium text page (the raw handle) of `count` units."""
+    loose, (left, right, bottom, top) = raw.FS_RECTF(), (ctypes.c_double() for _ in range(4))
+    out, i = [], 0
+    while i < count:
+        code, width = raw.FPDFText_GetUnicode(textpage, i), 1
+        if 0xD800 <= code < 0xDC00 and i + 1 < count:  # a surrogate pair: one character
+            low = raw.FPDFText_GetUnicode(textpage, i + 1)
+            code, width = 0x10000 + ((code - 0xD800) << 10) + (low - 0xDC00), 2
+        if not raw.FPDFText_IsGenerated(textpage, i):  # not a space or newline PDFium adds
+            raw.FPDFText_GetLooseCharBox(textpage, i, loose)
+            raw.FPDFText_GetCharBox(textpage, i, left, right, bottom, top)
+            char = "\xad" if code == 2 else chr(code)
+            box = (loose.left, loose.bottom, loose.right, loose.top)
+            last = out[-1] if out else None
+            if last is not None and last.box() == box:  # the same glyph
+                out[-1] = Glyph(n, last.char + char, *box, ink=last.ink)
+            else:
+                ink = (left.value, bottom.value, right.value, top.value)
+                out.append(Glyph(n, char, *box, ink=ink))
+        i += width
+    return out
 
 
 def page_text(page_glyphs):
@@ -259,16 +278,16 @@ def outside_block(all_glyphs, sizes, margins_cm=PAGE_MARGINS_CM):
 
 def overprinted(all_glyphs, cell=12.0):
     """Pairs of glyphs whose cores intersect: text printed over other text."""
-    grid, found = {}, []
+    grid, found, cores = {}, [], [g.core() for g in all_glyphs]
     for i, g in enumerate(all_glyphs):
         if g.char in ACCENTS or not g.char.strip():
             continue
-        x0, y0, x1, y1 = g.core()
+        x0, y0, x1, y1 = cores[i]
         for key in {(g.page, int(x // cell), int(y // cell)) for x in (x0, x1) for y in (y0, y1)}:
             for j in grid.get(key, ()):
                 if g.char in PUNCTUATION and all_glyphs[j].char in PUNCTUATION:
                     continue  # a comma kerned under a closing quote is how type is set
-                if j != i and _intersect(g.core(), all_glyphs[j].core()):
+                if j != i and _intersect(cores[i], cores[j]):
                     h = all_glyphs[j]
                     found.append(
                         Finding(
@@ -289,16 +308,15 @@ def _unique(findings):
     return list(dict.fromkeys(findings))
 
 
-def check_pdf(pdf, margins_cm=PAGE_MARGINS_CM, executor=None):
-    """Every finding in the PDF (bytes): its text, then its layout.
-
-    With `executor` (a process pool), the pages are read in parallel.
-    """
-    all_glyphs, sizes = glyphs(pdf) if executor is None else glyphs_in_parallel(pdf, executor)
+def check_pdf(pdf, margins_cm=PAGE_MARGINS_CM):
+    """Every finding in the PDF (bytes): its text, then its layout."""
+    all_glyphs, sizes = glyphs(pdf)
+    pages = {n: [] for n in range(1, len(sizes) + 1)}
+    for g in all_glyphs:
+        pages[g.page].append(g)
     found = []
-    for n in range(1, len(sizes) + 1):
-        text = page_text([g for g in all_glyphs if g.page == n])
-        found += text_findings(text, f"PDF page {n}")
+    for n, page_glyphs in pages.items():
+        found += text_findings(page_text(page_glyphs), f"PDF page {n}")
     return found + outside_block(all_glyphs, sizes, margins_cm) + overprinted(all_glyphs)
 
 

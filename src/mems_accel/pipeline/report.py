@@ -71,14 +71,14 @@ def build(sources, outputs, results=None, guarded=True):
     resolver = Resolver(declared=declared)
     html_markdown = resolve(text, "html", resolver)
     options = (*REPORT_HTML, *citeproc(sources.bibliography))
-    # Two forked workers make and check the HTML, then read the PDF's pages, half each, while
-    # this process makes the PDF.  The forks do no Typst: a fork of a process whose Typst has
-    # started its threads cannot run Typst.
-    with ProcessPoolExecutor(2, mp_context=multiprocessing.get_context("fork")) as pool:
+    # A forked worker makes and checks the HTML while this process makes and checks the PDF.
+    # It is forked before Typst runs here: a fork of a process whose Typst has started its
+    # threads cannot run Typst.
+    with ProcessPoolExecutor(1, mp_context=multiprocessing.get_context("fork")) as pool:
         html_job = pool.submit(checked_html, html_markdown, sources.css, options, outputs.html)
         typst_markdown = resolve(text, "typst", resolver)
         pdf_bytes = render_pdf(typst_markdown, sources.template, sources.bibliography)
-        pdf_found = guard.check_pdf(pdf_bytes, executor=pool)
+        pdf_found = guard.check_pdf(pdf_bytes)
         page, html_found = html_job.result()
     try:
         guard.raise_if(pdf_found + html_found)

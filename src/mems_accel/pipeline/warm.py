@@ -66,8 +66,7 @@ PRELOAD = (
     "IPython.display",
     "pypandoc",
     "typst",
-    "pdfminer.pdfinterp",
-    "pdfminer.converter",
+    "pypdfium2",
     "concurrent.futures.process",
 )
 # The fork server imports all of PRELOAD (about 3 CPU-seconds) before its first fork, while a
