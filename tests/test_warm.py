@@ -14,7 +14,7 @@ from pathlib import Path
 
 import pytest
 
-from conftest import workflow
+from conftest import ROOT, workflow
 from mems_accel.pipeline import manifest, warm
 from mems_accel.pipeline.steps import STEPS
 
@@ -288,6 +288,42 @@ def test_the_fork_server_never_preloads_this_package():
     assert not [m for m in warm.PRELOAD if m.split(".")[0] == "mems_accel"]
     text = Path(warm.__file__).read_text()
     assert "import mems_accel" not in text and "from mems_accel" not in text
+
+
+_DRAW = """
+import hashlib, io, sys
+from mems_accel.pipeline import warm
+from matplotlib.mathtext import MathTextParser
+if sys.argv[1] == "warm":
+    warm._compile_caches()
+    assert MathTextParser._parser is not None, "no mathtext parser built"
+from mems_accel.figures import style
+fig, ax = style.figure(figsize=(3, 2))
+ax.plot([1.0, 2.0, 5.0], [3.0, 1.0, 2.0], label=r"$\\dot q_1 / \\gamma^2$")
+ax.set_xlabel(r"$\\lambda\\,\\omega_0$ [rad/s]")
+ax.set_yscale("log")
+ax.legend()
+fig.tight_layout()
+buffer = io.BytesIO()
+fig.savefig(buffer, format="png")
+print(hashlib.sha256(buffer.getvalue()).hexdigest())
+"""
+
+
+def test_the_fork_servers_figure_fills_matplotlibs_caches_and_changes_no_figure():
+    """The fork server saves a figure of its own before its first fork (_compile_caches): a
+    job's figure then has the bytes it has in a process that drew nothing before."""
+    digests = {}
+    for mode in ("warm", "fresh"):
+        proc = subprocess.run(
+            [sys.executable, "-c", _DRAW, mode],
+            capture_output=True,
+            text=True,
+            env=manifest.env_for(ROOT),
+        )
+        assert proc.returncode == 0, proc.stderr[-2000:]
+        digests[mode] = proc.stdout.strip()
+    assert digests["warm"] == digests["fresh"]
 
 
 @pytest.mark.slow

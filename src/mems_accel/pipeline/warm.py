@@ -27,6 +27,7 @@ macOS warns against (its system frameworks are not fork-safe), and Windows has n
 import atexit
 import contextlib
 import importlib
+import io
 import json
 import os
 import runpy
@@ -54,6 +55,7 @@ PRELOAD = (
     "scipy.signal",
     "scipy.special",
     "sympy",
+    "sympy.physics.units",  # what SymPy's simplify imports on its first call
     "matplotlib.pyplot",
     "matplotlib_inline.backend_inline",
     "PIL.Image",
@@ -69,7 +71,7 @@ PRELOAD = (
     "pypdfium2",
     "concurrent.futures.process",
 )
-# The fork server imports all of PRELOAD (about 3 CPU-seconds) before its first fork, while a
+# The fork server imports all of PRELOAD (about 3.5 CPU-seconds) before its first fork, while a
 # job started cold imports only its own libraries: for one or two jobs, as an edit of one
 # config key or one notebook runs, cold is the faster (paper/benchmarks.md, "History").
 MIN_JOBS = 4
@@ -172,11 +174,27 @@ def _compile_caches():
     """Fill the caches every notebook job would fill again: nbformat compiles its JSON schema
     validator on the first cell it makes, pypandoc asks pandoc its version, and Matplotlib
     reads the backends' entry points when the inline backend is chosen (together about a
-    tenth of an empty notebook's run)."""
+    tenth of an empty notebook's run).  Matplotlib also builds its mathtext parser and loads
+    its fonts and PNG writer for the first figure it saves: about a quarter of a second of
+    each job that draws (paper/benchmarks.md, "History")."""
     importlib.import_module("nbformat.v4").new_code_cell()
     importlib.import_module("pypandoc").get_pandoc_version()
     backends = importlib.import_module("matplotlib.backends")
     backends.backend_registry.is_valid_backend("module://matplotlib_inline.backend_inline")
+    _draw_a_figure()
+
+
+def _draw_a_figure():
+    """Save a small figure with a mathtext label and a log axis, without pyplot (whose backend
+    each job chooses), with Matplotlib's own settings; its bytes go nowhere."""
+    from matplotlib.figure import Figure
+
+    fig = Figure()
+    ax = fig.subplots()
+    ax.set_xlabel(r"$\omega_0$")
+    ax.set_yscale("log")
+    ax.plot([1.0, 10.0], [1.0, 100.0])
+    fig.savefig(io.BytesIO(), format="png")
 
 
 def serve(path, parent):
