@@ -20,12 +20,13 @@ from mems_accel.pipeline.steps import STEPS
 
 # A job that reports what it sees, then exits with the code it is given.
 PROBE = """
-import json, os, sys
-preloaded = "numpy" in sys.modules
+import gc, json, os, sys
+preloaded, frozen = "numpy" in sys.modules, gc.get_freeze_count()
 import mems_accel
 print(json.dumps({
     "cwd": os.getcwd(), "argv": sys.argv[1:], "marker": os.environ.get("PROBE_MARKER"),
-    "preloaded": preloaded, "package": mems_accel.__file__, "path0": sys.path[0],
+    "preloaded": preloaded, "frozen": frozen, "package": mems_accel.__file__,
+    "path0": sys.path[0],
 }))
 print("to stderr", file=sys.stderr)
 if sys.argv[1:2] == ["sleep"]:
@@ -75,6 +76,8 @@ def test_a_forked_job_gets_the_jobs_folder_environment_arguments_streams_and_cod
     assert proc.returncode == 3, proc.stderr
     seen = json.loads(proc.stdout)
     assert seen["preloaded"], "the job did not start warm"
+    # What it inherits is out of its garbage collections (warm.serve).
+    assert seen["frozen"] > 100_000, seen["frozen"]
     assert seen["cwd"] == str(work) and seen["path0"] == str(work)
     assert seen["argv"] == ["3", "x y"] and seen["marker"] == "from the job"
     # The fork server imported this checkout's mems_accel; the job imports its own.
@@ -86,7 +89,7 @@ def _assert_cold(proc, why):
     """The probe ran cold to its normal end, after one line on stderr that says why."""
     assert proc.returncode == 3, proc.stderr
     seen = json.loads(proc.stdout)
-    assert not seen["preloaded"], "the job started warm"
+    assert not seen["preloaded"] and seen["frozen"] == 0, "the job started warm"
     assert seen["argv"] == ["3", "x y"] and seen["marker"] == "from the job"
     said, *rest = proc.stderr.splitlines()
     assert said.startswith(f"probe {warm.COLD}: ") and why in said, said

@@ -26,6 +26,7 @@ macOS warns against (its system frameworks are not fork-safe), and Windows has n
 
 import atexit
 import contextlib
+import gc
 import importlib
 import io
 import json
@@ -208,6 +209,11 @@ def serve(path, parent):
     for name in PRELOAD:
         importlib.import_module(name)
     _compile_caches()
+    # The objects every fork inherits are left out of its garbage collections, which would
+    # otherwise walk all of the preloaded libraries again in every job (touching, and so
+    # copying, their memory).  The imports' own garbage is collected first: no job keeps it.
+    gc.collect()
+    gc.freeze()
     signal.signal(signal.SIGCHLD, signal.SIG_IGN)  # forks report to their job, not to us
     listener.settimeout(1.0)
     while os.getppid() == parent:
