@@ -15,6 +15,7 @@ wait for it when they need it (tests/shared_build.py).
 """
 
 import functools
+import gc
 import json
 import os
 import re
@@ -482,3 +483,10 @@ def leftovers(root):
         for d in ("figures", "paper", "results")
         for p in (Path(root) / d).rglob(TEMPORARY)
     )
+
+
+def pytest_collection_finish(session):
+    """Leave what collection loaded (NumPy, SciPy, SymPy, Matplotlib, the package) out of the
+    garbage collections of the tests that follow, which would walk it again each time."""
+    gc.collect()
+    gc.freeze()
