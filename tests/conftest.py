@@ -487,6 +487,7 @@ def leftovers(root):
 
 def pytest_collection_finish(session):
     """Leave what collection loaded (NumPy, SciPy, SymPy, Matplotlib, the package) out of the
-    garbage collections of the tests that follow, which would walk it again each time."""
+    garbage collections of the tests that follow, which would walk it again each time.  What
+    a test module makes as it is imported is then never collected, nor warned about."""
     gc.collect()
     gc.freeze()

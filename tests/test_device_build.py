@@ -83,7 +83,10 @@ def report_text(device_build):
     import pypdfium2 as pdfium
 
     document = pdfium.PdfDocument(device_build.root / "paper" / "report.pdf")
-    return loose("\n".join(page.get_textpage().get_text_range() for page in document))
+    try:
+        return loose("\n".join(page.get_textpage().get_text_range() for page in document))
+    finally:
+        document.close()
 
 
 def own(text):

@@ -111,6 +111,14 @@ def test_words_printed_over_each_other_are_found(tmp_path):
     assert [f.kind for f in found] and {f.kind for f in found} == {"glyphs printed over each other"}
 
 
+def test_two_glyphs_of_one_width_at_one_place_are_two_glyphs(tmp_path):
+    """Their boxes from the pen and the advance are the same; their ink is not."""
+    found = guard.check_pdf(
+        pdf("#place(dx: 1cm, dy: 1cm)[1]\n#place(dx: 1cm, dy: 1cm)[7]\n", tmp_path)
+    )
+    assert [f.kind for f in found] == ["glyphs printed over each other"]
+
+
 def test_words_side_by_side_are_not_overprinted(tmp_path):
     body = "#place(dx: 1cm, dy: 1cm)[Hello]\n#place(dx: 2.5cm, dy: 1cm)[World]\n"
     assert guard.check_pdf(pdf(body, tmp_path)) == []

@@ -189,11 +189,13 @@ def html_text(page):
 def glyphs(pdf):
     """Every glyph of the PDF (bytes), page by page in content order; and the page sizes.
 
-    Read with PDFium (pypdfium2), which keeps one character for each Unicode code unit: the
+    Read with PDFium (pypdfium2), which keeps one character for each UTF-16 code unit: the
     two halves of a character beyond U+FFFF (math italic) are joined here, and so are the
     characters that one glyph prints (a ligature such as "fi", a letter and its variation
-    selector), which share one box.  PDFium writes a hyphen that breaks a word at the end of
-    a line as U+0002; it is the soft hyphen here, as the PDF's text has it.
+    selector), which share its box and its ink.  PDFium writes a hyphen that ends a line,
+    hard or soft, as U+0002; it is read as a soft hyphen, which :func:`page_text` prints as a
+    hyphen.  PDFium drops a character or a run of text that repeats the one just before it
+    at almost the same place (fake bold): text printed twice over itself is not seen.
     """
     import pypdfium2 as pdfium
     import pypdfium2.raw as raw
@@ -202,13 +204,12 @@ def glyphs(pdf):
     found, sizes = [], []
     try:
         for n, page in enumerate(document, start=1):
-            sizes.append(tuple(page.get_size()))
+            x0, y0, x1, y1 = page.get_mediabox()
+            sizes.append((x1 - x0, y1 - y0))
             textpage = page.get_textpage()
             found += _page_glyphs(raw, textpage.raw, textpage.count_chars(), n)
-            textpage.close()
-            page.close()
     finally:
-        document.close()
+        document.close()  # with its pages and text pages
     return found, sizes
 
 
@@ -218,19 +219,22 @@ def _page_glyphs(raw, textpage, count, n):
     out, i = [], 0
     while i < count:
         code, width = raw.FPDFText_GetUnicode(textpage, i), 1
-        if 0xD800 <= code < 0xDC00 and i + 1 < count:  # a surrogate pair: one character
-            low = raw.FPDFText_GetUnicode(textpage, i + 1)
+        low = raw.FPDFText_GetUnicode(textpage, i + 1) if i + 1 < count else 0
+        if 0xD800 <= code < 0xDC00 and 0xDC00 <= low < 0xE000:  # one character in two units
             code, width = 0x10000 + ((code - 0xD800) << 10) + (low - 0xDC00), 2
         if not raw.FPDFText_IsGenerated(textpage, i):  # not a space or newline PDFium adds
-            raw.FPDFText_GetLooseCharBox(textpage, i, loose)
-            raw.FPDFText_GetCharBox(textpage, i, left, right, bottom, top)
+            if not (
+                raw.FPDFText_GetLooseCharBox(textpage, i, loose)
+                and raw.FPDFText_GetCharBox(textpage, i, left, right, bottom, top)
+            ):
+                raise GuardError(f"PDF page {n}: PDFium gives no box for character {i}")
             char = "\xad" if code == 2 else chr(code)
             box = (loose.left, loose.bottom, loose.right, loose.top)
+            ink = (left.value, bottom.value, right.value, top.value)
             last = out[-1] if out else None
-            if last is not None and last.box() == box:  # the same glyph
-                out[-1] = Glyph(n, last.char + char, *box, ink=last.ink)
+            if last is not None and (last.box(), last.ink) == (box, ink):  # the same glyph
+                out[-1] = Glyph(n, last.char + char, *box, ink=ink)
             else:
-                ink = (left.value, bottom.value, right.value, top.value)
                 out.append(Glyph(n, char, *box, ink=ink))
         i += width
     return out

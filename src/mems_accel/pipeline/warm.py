@@ -187,7 +187,8 @@ def _compile_caches():
 
 def _draw_a_figure():
     """Save a small figure with a mathtext label and a log axis, without pyplot (whose backend
-    each job chooses), with Matplotlib's own settings; its bytes go nowhere."""
+    each job chooses), with the server's settings (it applies no style); its bytes go
+    nowhere."""
     from matplotlib.figure import Figure
 
     fig = Figure()
