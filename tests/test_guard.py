@@ -145,11 +145,12 @@ def test_a_ligature_and_a_math_letter_are_one_glyph_each(tmp_path):
     """One glyph prints "ffi" and PDFium gives it three characters in one box; a math italic
     letter is two UTF-16 halves.  Read as separate glyphs, each would be printed over itself.
     The italic F's subscript sits under its overhang: their ink does not meet."""
-    found, _ = guard.glyphs(pdf("The office of fifty. $F_i \\/ F_(i+1)$\n", tmp_path))
+    document = pdf("The office of fifty. $F_i \\/ F_(i+1)$\n", tmp_path)
+    found, _ = guard.glyphs(document)
     chars = [g.char for g in found]
     assert "ffi" in chars and chars.count("𝐹") == 2 and "\ud835" not in "".join(chars)
     assert "office" in guard.page_text(found)
-    assert guard.check_pdf(pdf("The office of fifty. $F_i \\/ F_(i+1)$\n", tmp_path)) == []
+    assert guard.check_pdf(document) == []
 
 
 def test_a_word_broken_at_a_line_end_reads_with_its_hyphen(tmp_path):

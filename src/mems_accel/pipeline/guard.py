@@ -219,8 +219,9 @@ def _page_glyphs(raw, textpage, count, n):
     out, i = [], 0
     while i < count:
         code, width = raw.FPDFText_GetUnicode(textpage, i), 1
-        low = raw.FPDFText_GetUnicode(textpage, i + 1) if i + 1 < count else 0
-        if 0xD800 <= code < 0xDC00 and 0xDC00 <= low < 0xE000:  # one character in two units
+        high = 0xD800 <= code < 0xDC00 and i + 1 < count
+        low = raw.FPDFText_GetUnicode(textpage, i + 1) if high else 0
+        if 0xDC00 <= low < 0xE000:  # one character in two units
             code, width = 0x10000 + ((code - 0xD800) << 10) + (low - 0xDC00), 2
         if not raw.FPDFText_IsGenerated(textpage, i):  # not a space or newline PDFium adds
             if not (
