@@ -14,6 +14,8 @@ none of them run.  With pytest-xdist (``-n auto``) one worker makes each build a
 wait for it when they need it (tests/shared_build.py).
 """
 
+import atexit
+import contextlib
 import functools
 import gc
 import json
@@ -21,9 +23,11 @@ import os
 import re
 import shutil
 import signal
+import socket
 import struct
 import subprocess
 import sys
+import tempfile
 import threading
 import time
 import zlib
@@ -60,14 +64,69 @@ def run(cmd, cwd=ROOT, env=None, timeout=600):
 
 
 def workflow(
-    folder, *args, snakefile=ROOT / "Snakefile", config=TINY, env=None, timeout=600, cwd=None
+    folder,
+    *args,
+    snakefile=ROOT / "Snakefile",
+    config=TINY,
+    env=None,
+    timeout=600,
+    cwd=None,
+    fresh=False,
 ):
     """Snakemake with `snakefile` on the build folder `folder` and the configuration `config`,
-    started in `cwd` (default: `folder`)."""
-    cmd = [*SNAKEMAKE, *args, "-s", str(snakefile), "--directory", str(folder), "--cores", "2"]
+    started in `cwd` (default: `folder`), through :func:`run_snakemake`; `fresh`: as a
+    process of its own, for a test that watches the process start."""
+    args = [*args, "-s", str(snakefile), "--directory", str(folder), "--cores", "2"]
     if config is not None:  # last: --configfile takes every word after it
-        cmd += ["--configfile", *map(str, config if isinstance(config, list) else [config])]
-    return run(cmd, cwd=cwd or folder, env=env or manifest.env_for(folder), timeout=timeout)
+        args += ["--configfile", *map(str, config if isinstance(config, list) else [config])]
+    env = env or manifest.env_for(folder)
+    if fresh:
+        return run([*SNAKEMAKE, *args], cwd or folder, env, timeout)
+    return run_snakemake(args, cwd or folder, env, timeout)
+
+
+# Snakemake's modules, in an order that imports them (snakemake.storage needs snakemake.cli
+# first), its argument parser with its plugins, and the library the rules' parse imports.
+SNAKEMAKE_MODULES = ("snakemake.cli:get_argument_parser", "snakemake.storage", "smart_open",
+                     "jsonschema")  # fmt: skip
+# Where warm starts are off (MEMS_ACCEL_WARM=off for the session) or impossible, why.
+FRESH = warm.unavailable(os.environ.get(warm.VARIABLE, ""))
+_FORK_SERVER = []  # this process's fork server of Snakemake, once asked for
+_FORK_SERVER_LOCK = threading.Lock()
+
+
+def run_snakemake(args, cwd, env, timeout=600):
+    """``snakemake ARGS`` in the folder `cwd` with the environment `env`, as :func:`run`
+    returns it: a fork of this process's fork server of Snakemake (warm.py's, given
+    :data:`SNAKEMAKE_MODULES` to load).  A run then costs its parse, its DAG and its jobs, not
+    Python's start and Snakemake's import, about three quarters of a dry run.  (Its log's
+    header names the fork server's folder as the run directory, which Snakemake reads once, on
+    import, and uses for nothing else.)  Where warm starts are off or impossible
+    (:data:`FRESH`), a fresh process, as a user starts it."""
+    cmd = [*SNAKEMAKE, *args]
+    if FRESH:
+        return run(cmd, cwd, env, timeout)
+    with _FORK_SERVER_LOCK:
+        if not _FORK_SERVER:
+            _FORK_SERVER.append(warm.ForkServer(SNAKEMAKE_MODULES))
+            atexit.register(_FORK_SERVER[0].stop)
+    with contextlib.ExitStack() as stack:
+        stdin = stack.enter_context(open(os.devnull))
+        out, err = (stack.enter_context(tempfile.TemporaryFile("w+")) for _ in range(2))
+        conn = stack.enter_context(socket.socket(socket.AF_UNIX, socket.SOCK_STREAM))
+        conn.connect(_FORK_SERVER[0].path)
+        streams = (stdin.fileno(), out.fileno(), err.fileno())
+        job = {"module": "snakemake", "argv": args, "cwd": str(cwd), "env": dict(env)}
+        started = warm.request(conn, job, streams)
+        assert started is not None, f"the fork server of Snakemake did not start {cmd}"
+        conn.settimeout(timeout)
+        try:
+            code = warm.exit_code(conn)
+        except TimeoutError:
+            os.kill(started["pid"], signal.SIGKILL)
+            raise subprocess.TimeoutExpired(cmd, timeout) from None
+        out.seek(0), err.seek(0)
+        return subprocess.CompletedProcess(cmd, 1 if code is None else code, out.read(), err.read())
 
 
 def scheduled(proc):
@@ -113,9 +172,22 @@ class ForkedSnakemake:
 
         snakemake.cli.get_argument_parser()
         self.folder = Path(folder)
+        self._parsed = {}
+
+    def _parse(self, args):
+        """Snakemake's parse of the command line `args`, made once for each: a fifth of a dry
+        run goes to reading its arguments.  Made in the build folder, where the run looks for
+        its profile."""
+        if args not in self._parsed:
+            import snakemake.cli
+
+            with contextlib.chdir(self.folder):
+                self._parsed[args] = snakemake.cli.parse_args(list(args))
+        return self._parsed[args]
 
     def __call__(self, *args):
         out = self.folder.parent / "forked-snakemake.out"
+        parser, parsed = self._parse(args)
         pid = os.fork()
         if pid == 0:  # the child: run Snakemake and leave without any cleanup of the parent's
             code = 1
@@ -129,9 +201,11 @@ class ForkedSnakemake:
                 os.chdir(self.folder)
                 import snakemake.cli
 
-                snakemake.cli.main(list(args))
+                code = 0 if snakemake.cli.args_to_api(parsed, parser) else 1
             except SystemExit as exit_:
                 code = exit_.code if isinstance(exit_.code, int) else 1
+            except Exception as error:  # as snakemake.cli.main reports it
+                snakemake.cli.print_exception(error)
             finally:
                 sys.stdout.flush()
                 sys.stderr.flush()

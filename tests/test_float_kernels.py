@@ -68,7 +68,7 @@ def test_a_workflow_job_runs_with_the_fixed_kernels_whatever_the_caller_set(tmp_
     build.mkdir()
     caller = {"OPENBLAS_CORETYPE": "Prescott", "OPENBLAS_NUM_THREADS": "4"}
     env = manifest.env_for(build, PYTHONPATH=str(probe), **caller)
-    proc = workflow(build, "results/workflow/rulegraph.dot", env=env)
+    proc = workflow(build, "results/workflow/rulegraph.dot", env=env, fresh=True)
     assert proc.returncode == 0, proc.stderr[-3000:]
     seen = [json.loads(p.read_text()) for p in tmp_path.glob("env-*.json")]
     jobs = [s for s in seen if "--rulegraph" in s["argv"] or "mems_accel.figures.dag" in s["argv"]]

@@ -108,7 +108,8 @@ def run(module, args):
     conn, why = _connect(os.environ.get(VARIABLE, ""))
     if conn is not None:
         with conn:
-            started = _request(conn, module, args)
+            job = {"module": module, "argv": args, "cwd": os.getcwd(), "env": dict(os.environ)}
+            started = request(conn, job)
             if started is not None:
                 return _wait(conn, started["pid"], module)
         why = "the fork server did not start it"
@@ -141,11 +142,13 @@ def _connect(value):
     return conn, None
 
 
-def _request(conn, module, args):
-    """Ask for a fork running `module`; its first message, or None when no fork took the job."""
-    request = {"module": module, "argv": args, "cwd": os.getcwd(), "env": dict(os.environ)}
+def request(conn, job, streams=_STREAMS):
+    """Ask for a fork to run `job`, ``{"module": ..., "argv": [...], "cwd": ..., "env": {...}}``,
+    with the file descriptors `streams` (standard input, output and error), by default this
+    process's own; its first message, or None when no fork took the job.  Its exit code comes
+    next on `conn` (:func:`exit_code`)."""
     try:
-        _send(conn, request, _STREAMS)
+        _send(conn, job, streams)
         started, _ = _recv(conn)
     except OSError:  # the fork server went away after accepting
         return None
@@ -156,11 +159,18 @@ def _request(conn, module, args):
 def _wait(conn, pid, module):
     for sig in (signal.SIGINT, signal.SIGTERM, signal.SIGHUP):
         signal.signal(sig, lambda signum, _frame: _kill(pid, signum))
-    done, _ = _recv(conn)
-    if done is None:
+    code = exit_code(conn)
+    if code is None:
         print(f"error: {module} ended without an exit code (killed?)", file=sys.stderr)
         return 1
-    return done["code"]
+    return code
+
+
+def exit_code(conn):
+    """The exit code of the fork that :func:`request` started on `conn`; None if it ended
+    without one (killed)."""
+    done, _ = _recv(conn)
+    return None if done is None else done["code"]
 
 
 def _kill(pid, signum):
@@ -199,17 +209,24 @@ def _draw_a_figure():
     fig.savefig(io.BytesIO(), format="png")
 
 
-def serve(path, parent):
+def serve(path, parent, modules=()):
     """Listen on `path` (bound before the imports, so early jobs queue), fork per request.
 
-    Exits when process `parent` (the build) is gone.
+    Loads PRELOAD and fills the jobs' caches, or, given `modules`, loads those instead (each
+    ``module`` or ``module:function``, a function to call once): a fork server for other
+    forks than jobs, as the tests keep one of Snakemake itself.  Exits when process `parent`
+    (the build) is gone.
     """
     listener = socket.socket(socket.AF_UNIX, socket.SOCK_STREAM)
     listener.bind(path)
     listener.listen(64)
-    for name in PRELOAD:
-        importlib.import_module(name)
-    _compile_caches()
+    for name in modules or PRELOAD:
+        module, _, function = name.partition(":")
+        loaded = importlib.import_module(module)
+        if function:
+            getattr(loaded, function)()
+    if not modules:
+        _compile_caches()
     # The objects every fork inherits are left out of its garbage collections, which would
     # otherwise walk all of the preloaded libraries again in every job (touching, and so
     # copying, their memory).  The imports' own garbage is collected first: no job keeps it.
@@ -310,13 +327,15 @@ def start_for_build(jobs=None):
 
 
 class ForkServer:
-    """The fork server of one build: started at the build's start, stopped at its end."""
+    """The fork server of one build: started at the build's start, stopped at its end.
 
-    def __init__(self):
+    `modules`, if given, are what it loads instead of the jobs' libraries (:func:`serve`)."""
+
+    def __init__(self, modules=()):
         self.folder = tempfile.mkdtemp(prefix="mems-accel-warm-")  # short: sockets have a limit
         self.path = str(Path(self.folder) / "socket")
         self.process = subprocess.Popen(
-            [sys.executable, "-m", __name__, "--serve", self.path, str(os.getpid())],
+            [sys.executable, "-m", __name__, "--serve", self.path, str(os.getpid()), *modules],
             stdin=subprocess.DEVNULL,
         )
         # The socket is bound before the imports: once it is there, jobs can queue on it.
@@ -338,7 +357,7 @@ class ForkServer:
 def main(argv=None):
     argv = sys.argv[1:] if argv is None else argv
     if argv[:1] == ["--serve"]:
-        serve(argv[1], int(argv[2]))
+        serve(argv[1], int(argv[2]), argv[3:])
         return 0
     if not argv:
         print("usage: python -m mems_accel.pipeline.warm MODULE [ARGS...]", file=sys.stderr)

@@ -1,0 +1,82 @@
+"""The tests' own Snakemake runs (conftest.run_snakemake): forks of a fork server that has
+imported Snakemake, each the run that a fresh process makes.
+
+(The dry runs of tests/edit_each.py and tests/edit_keys.py fork Snakemake too, from a process
+of their own, ``conftest.ForkedSnakemake``, which reads each command line once: edit_keys.py
+lays every changed key over the tiny configuration from one file path, so a parse that held
+the file's content would schedule the first key's readers for every key.)
+"""
+
+import json
+import textwrap
+
+import pytest
+
+import conftest
+from conftest import SNAKEMAKE, TINY, job_counts, run, run_snakemake, workflow
+from mems_accel.pipeline import manifest, warm
+
+# What a rule's job sees, started by the Snakemake process with its folder and environment;
+# and the processes it runs under.
+PROBE = textwrap.dedent(
+    """
+    rule seen:
+        output: "seen.json"
+        run:
+            import json, os
+            ancestors, pid = [], os.getpid()
+            while pid > 1:
+                pid = int(open(f"/proc/{pid}/stat").read().rsplit(")", 1)[1].split()[1])
+                ancestors.append(pid)
+            with open(output[0], "w") as f:
+                json.dump({"cwd": os.getcwd(), "probe": os.environ.get("PROBE"),
+                           "socket": os.environ.get("MEMS_ACCEL_WARM"), "ancestors": ancestors}, f)
+
+    rule fails:
+        output: "never"
+        shell: "echo the rule failed >&2; exit 3"
+    """
+)
+
+
+@pytest.mark.slow
+def test_a_forked_run_has_the_folder_environment_and_exit_code_it_is_given(tmp_path):
+    snakefile = tmp_path / "Snakefile"
+    snakefile.write_text(PROBE)
+    folder = tmp_path / "work"
+    folder.mkdir()
+    env = {**manifest.env_for(folder), "PROBE": "given"}
+    args = ["-s", str(snakefile), "--cores", "1"]
+    proc = run_snakemake([*args, "seen.json"], folder, env)
+    assert proc.returncode == 0, proc.stderr[-3000:]
+    seen = json.loads((folder / "seen.json").read_text())
+    ancestors = seen.pop("ancestors")
+    # Forked, unless the session starts its runs fresh (MEMS_ACCEL_WARM=off).
+    assert conftest.FRESH or conftest._FORK_SERVER[0].process.pid in ancestors
+    # No socket of the tests' fork server reaches the run: only what the caller gave.
+    assert seen == {"cwd": str(folder), "probe": "given", "socket": env.get(warm.VARIABLE)}
+    failed = run_snakemake([*args, "never"], folder, env)
+    assert failed.returncode == 1 and "the rule failed" in failed.stderr, failed.stderr[-3000:]
+    dry = run_snakemake([*args, "--dry-run", "--forceall", "seen.json"], folder, env)
+    # A dry run's table on standard output, a job's error on standard error, as a fresh
+    # process has them.
+    assert "Job stats:" in dry.stdout and "Job stats:" not in dry.stderr
+
+
+@pytest.mark.slow
+def test_a_forked_run_schedules_and_fails_as_a_fresh_process_does(tiny_build, tmp_path):
+    folder, env = tiny_build.root, manifest.env_for(tiny_build.root)
+
+    def fresh(*args, config=(TINY,)):  # what workflow() runs, as a process of its own
+        snakefile = str(conftest.ROOT / "Snakefile")
+        return run([*SNAKEMAKE, *args, "-s", snakefile, "--directory", str(folder), "--cores",
+                    "2", "--configfile", *map(str, config)], folder, env)  # fmt: skip
+
+    dry = ("--dry-run", "--forceall")
+    want = job_counts(fresh(*dry))
+    assert want and job_counts(workflow(folder, *dry)) == want
+    bad = tmp_path / "bad.yaml"
+    bad.write_text("single_axis: {m: -1.0}\n")
+    said = f"`single_axis.m` ({bad}, line 1): must be > 0, got -1.0"
+    for proc in (fresh(config=(TINY, bad)), workflow(folder, config=[TINY, bad])):
+        assert proc.returncode == 1 and said in proc.stdout + proc.stderr, proc.stderr[-3000:]
