@@ -22,6 +22,10 @@ the standard library is imported here, so the job's own process stays small.
 
 Warm starts are for Linux only: forking a process that has loaded native libraries is what
 macOS warns against (its system frameworks are not fork-safe), and Windows has no fork.
+
+A fork server can be told to load other modules than the jobs' libraries (:func:`serve`):
+the tests keep one that has imported Snakemake, for their own Snakemake runs
+(``tests/conftest.py``, ``run_snakemake``).
 """
 
 import atexit
