@@ -8,7 +8,11 @@
 * ``edited_each``: what ``tests/edit_each.py`` found editing each package file in turn and
   dry-running the tiny build: the rules each edit scheduled, and those that were not expected.
 
-Each is made once per session, only when a collected test asks for it, in the background
+The Snakemake runs of ``workflow`` and ``run_snakemake`` are forks of a fork server that has
+imported Snakemake, one per process, unless the session turns warm starts off or a test asks
+for a fresh process.
+
+Each build is made once per session, only when a collected test asks for it, in the background
 from the start (the tiny build first; the others once it is there), while the tests that need
 none of them run.  With pytest-xdist (``-n auto``) one worker makes each build and the others
 wait for it when they need it (tests/shared_build.py).
@@ -125,7 +129,8 @@ def run_snakemake(args, cwd, env, timeout=600):
         except TimeoutError:
             os.kill(started["pid"], signal.SIGKILL)
             raise subprocess.TimeoutExpired(cmd, timeout) from None
-        out.seek(0), err.seek(0)
+        out.seek(0)
+        err.seek(0)
         return subprocess.CompletedProcess(cmd, 1 if code is None else code, out.read(), err.read())
 
 
