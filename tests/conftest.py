@@ -165,17 +165,13 @@ class ForkedSnakemake:
         # Once, before the forks: Snakemake, its argument parser with its plugins, and the
         # modules a parse imports (Snakemake opens the Snakefile through smart_open, which
         # brings requests; the rules import the workflow's modules): a quarter of a dry run.
-        import smart_open  # noqa: F401
-        import snakemake.cli
-        import snakemake.storage  # noqa: F401
-
+        warm.load(SNAKEMAKE_MODULES)
         import mems_accel.pipeline.config  # noqa: F401
         import mems_accel.pipeline.deps  # noqa: F401
         import mems_accel.pipeline.notebook  # noqa: F401
         import mems_accel.pipeline.steps  # noqa: F401
         import mems_accel.pipeline.warm  # noqa: F401
 
-        snakemake.cli.get_argument_parser()
         self.folder = Path(folder)
         self._parsed = {}
 

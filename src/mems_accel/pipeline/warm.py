@@ -213,6 +213,16 @@ def _draw_a_figure():
     fig.savefig(io.BytesIO(), format="png")
 
 
+def load(modules):
+    """Import each of `modules` in turn: ``module``, or ``module:function``, a function of it
+    then called once."""
+    for name in modules:
+        module, _, function = name.partition(":")
+        loaded = importlib.import_module(module)
+        if function:
+            getattr(loaded, function)()
+
+
 def serve(path, parent, modules=()):
     """Listen on `path` (bound before the imports, so early jobs queue), fork per request.
 
@@ -224,11 +234,7 @@ def serve(path, parent, modules=()):
     listener = socket.socket(socket.AF_UNIX, socket.SOCK_STREAM)
     listener.bind(path)
     listener.listen(64)
-    for name in modules or PRELOAD:
-        module, _, function = name.partition(":")
-        loaded = importlib.import_module(module)
-        if function:
-            getattr(loaded, function)()
+    load(modules or PRELOAD)
     if not modules:
         _compile_caches()
     # The objects every fork inherits are left out of its garbage collections, which would
