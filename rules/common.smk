@@ -187,8 +187,9 @@ def _stop_fork_server():
 
 
 def _cancel_pending_timers():
-    """Snakemake's job rate limiter leaves a timer thread (not a daemon) of up to a second
-    after its last round of scheduling, and the interpreter waits for it before it exits."""
+    """Snakemake's job rate limiter leaves a timer thread (not a daemon) of up to its
+    timespan (ten seconds, profiles/default) after its last round of scheduling, and the
+    interpreter waits for it before it exits."""
     for thread in threading.enumerate():
         if isinstance(thread, threading.Timer):
             thread.cancel()

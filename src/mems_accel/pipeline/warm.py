@@ -28,24 +28,16 @@ the tests keep one that has imported Snakemake, for their own Snakemake runs
 (``tests/conftest.py``, ``run_snakemake``).
 """
 
-import atexit
-import contextlib
-import gc
-import importlib
-import io
 import json
 import os
-import runpy
 import signal
 import socket
 import struct
-import subprocess
 import sys
-import tempfile
-import threading
-import time
-import traceback
-from pathlib import Path
+
+# The fork server's and the build's own modules are imported in their functions: every job's
+# process imports this module only to ask for its fork, and starts without them in about half
+# the time (paper/benchmarks.md, "History").
 
 VARIABLE = "MEMS_ACCEL_WARM"  # the fork server's socket, set for the jobs of a build
 OFF = "off"  # the value of VARIABLE that turns warm starts off
@@ -178,8 +170,10 @@ def exit_code(conn):
 
 
 def _kill(pid, signum):
-    with contextlib.suppress(ProcessLookupError):
+    try:
         os.kill(pid, signum)
+    except ProcessLookupError:  # the fork has ended
+        pass
 
 
 # --- the fork server's side ---------------------------------------------------------------
@@ -192,6 +186,8 @@ def _compile_caches():
     tenth of an empty notebook's run).  Matplotlib also builds its mathtext parser and loads
     its fonts and PNG writer for the first figure it saves: about a quarter of a second of
     each job that draws (paper/benchmarks.md, "History")."""
+    import importlib
+
     importlib.import_module("nbformat.v4").new_code_cell()
     importlib.import_module("pypandoc").get_pandoc_version()
     backends = importlib.import_module("matplotlib.backends")
@@ -203,6 +199,8 @@ def _draw_a_figure():
     """Save a small figure with a mathtext label and a log axis, without pyplot (whose backend
     each job chooses), with the server's settings (it applies no style); its bytes go
     nowhere."""
+    import io
+
     from matplotlib.figure import Figure
 
     fig = Figure()
@@ -216,6 +214,8 @@ def _draw_a_figure():
 def load(modules):
     """Import each of `modules` in turn: ``module``, or ``module:function``, a function of it
     then called once."""
+    import importlib
+
     for name in modules:
         module, _, function = name.partition(":")
         loaded = importlib.import_module(module)
@@ -231,6 +231,8 @@ def serve(path, parent, modules=()):
     forks than jobs, as the tests keep one of Snakemake itself.  Exits when process `parent`
     (the build) is gone.
     """
+    import gc
+
     listener = socket.socket(socket.AF_UNIX, socket.SOCK_STREAM)
     listener.bind(path)
     listener.listen(64)
@@ -260,6 +262,11 @@ def serve(path, parent, modules=()):
 
 
 def _child(conn, request, fds):
+    import atexit
+    import contextlib
+    import threading
+    import traceback
+
     code = 1
     try:
         _become_job(request, fds)
@@ -297,13 +304,17 @@ def _become_job(request, fds):
 
 
 def _exit_when_closed(conn):
-    with contextlib.suppress(OSError):
+    try:
         while conn.recv(1):
             pass
+    except OSError:
+        pass
     os._exit(1)
 
 
 def _run_module(module, argv):
+    import runpy
+
     sys.argv = [module, *argv]
     try:
         runpy.run_module(module, run_name="__main__", alter_sys=True)
@@ -342,6 +353,11 @@ class ForkServer:
     `modules`, if given, are what it loads instead of the jobs' libraries (:func:`serve`)."""
 
     def __init__(self, modules=()):
+        import subprocess
+        import tempfile
+        import time
+        from pathlib import Path
+
         self.folder = tempfile.mkdtemp(prefix="mems-accel-warm-")  # short: sockets have a limit
         self.path = str(Path(self.folder) / "socket")
         self.process = subprocess.Popen(
@@ -356,6 +372,9 @@ class ForkServer:
             time.sleep(0.01)
 
     def stop(self):
+        import contextlib
+        import subprocess
+
         self.process.terminate()
         with contextlib.suppress(subprocess.TimeoutExpired):
             self.process.wait(timeout=5)
