@@ -30,6 +30,22 @@ def test_lint_finds_nothing_but_the_missing_conda_environments(tmp_path):
     assert found <= {"* Specify a conda environment or container for each rule.:"}, found
 
 
+def test_the_workflow_profile_counts_snakemakes_job_rate_over_ten_seconds():
+    """profiles/default keeps Snakemake's own limit on the rate at which jobs start, only
+    counted over a longer timespan (its timer then starts a tenth of the rounds)."""
+    import yaml
+    from snakemake.cli import get_argument_parser
+    from snakemake.settings.types import MaxJobsPerTimespan
+
+    profile = yaml.safe_load((ROOT / "profiles" / "default" / "config.yaml").read_text())
+    ours = MaxJobsPerTimespan.parse_choice(profile["max-jobs-per-timespan"])
+    default = get_argument_parser().get_default("max_jobs_per_timespan")
+    snakemakes = MaxJobsPerTimespan.parse_choice(default)
+    assert (snakemakes.max_jobs, snakemakes.timespan) == (100, 1)  # as the comment says
+    assert ours.timespan == 10
+    assert ours.max_jobs / ours.timespan == snakemakes.max_jobs / snakemakes.timespan
+
+
 @pytest.fixture(scope="module")
 def job_graph(tmp_path_factory):
     # In a folder of its own: Snakemake logs even a --dag, and the checkout must stay as it is
