@@ -287,6 +287,25 @@ def test_a_bare_call_says_how_to_use_it():
     assert proc.returncode == 2 and "MODULE" in proc.stderr
 
 
+# What only the fork server and the build use: a job's own process, which imports warm.py to
+# ask for its fork, goes without them.
+SERVER_MODULES = {"subprocess", "tempfile", "threading", "traceback", "runpy", "pathlib"}
+
+
+def test_a_jobs_process_imports_none_of_the_fork_servers_modules():
+    probe = (
+        "import sys; before = set(sys.modules); import mems_accel.pipeline.warm; "
+        "print(' '.join(sorted(set(sys.modules) - before)))"
+    )
+    env = {**os.environ, "PYTHONPATH": str(ROOT / "src")}
+    proc = subprocess.run(
+        [sys.executable, "-c", probe], capture_output=True, text=True, env=env, check=True
+    )
+    loaded = set(proc.stdout.split())
+    assert "mems_accel.pipeline.warm" in loaded  # the probe saw the import
+    assert not loaded & SERVER_MODULES, sorted(loaded & SERVER_MODULES)
+
+
 def test_the_fork_server_never_preloads_this_package():
     assert not [m for m in warm.PRELOAD if m.split(".")[0] == "mems_accel"]
     text = Path(warm.__file__).read_text()
