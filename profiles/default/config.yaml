@@ -12,6 +12,6 @@ nolock: true
 scheduler: greedy
 # Snakemake's default rate limit, 100 jobs a second, starts a timer of one second at every round
 # of scheduling, and each timer that fires starts a round of its own: the rounds multiply as
-# jobs finish (764 in a cold build of 70 jobs), and each checks the inputs of every ready job.
+# jobs finish (764 in a cold build of 67 jobs), and each checks the inputs of every ready job.
 # The same rate counted over ten seconds fires a tenth as often (113 rounds).
 max-jobs-per-timespan: 1000/10s
