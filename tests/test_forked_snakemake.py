@@ -13,7 +13,7 @@ import textwrap
 import pytest
 
 import conftest
-from conftest import SNAKEMAKE, TINY, job_counts, run, run_snakemake, workflow
+from conftest import TINY, job_counts, run_snakemake, workflow
 from mems_accel.pipeline import manifest, warm
 
 # What a rule's job sees, started by the Snakemake process with its folder and environment;
@@ -65,18 +65,13 @@ def test_a_forked_run_has_the_folder_environment_and_exit_code_it_is_given(tmp_p
 
 @pytest.mark.slow
 def test_a_forked_run_schedules_and_fails_as_a_fresh_process_does(tiny_build, tmp_path):
-    folder, env = tiny_build.root, manifest.env_for(tiny_build.root)
-
-    def fresh(*args, config=(TINY,)):  # what workflow() runs, as a process of its own
-        snakefile = str(conftest.ROOT / "Snakefile")
-        return run([*SNAKEMAKE, *args, "-s", snakefile, "--directory", str(folder), "--cores",
-                    "2", "--configfile", *map(str, config)], folder, env)  # fmt: skip
-
+    folder = tiny_build.root
     dry = ("--dry-run", "--forceall")
-    want = job_counts(fresh(*dry))
+    want = job_counts(workflow(folder, *dry, fresh=True))
     assert want and job_counts(workflow(folder, *dry)) == want
     bad = tmp_path / "bad.yaml"
     bad.write_text("single_axis: {m: -1.0}\n")
     said = f"`single_axis.m` ({bad}, line 1): must be > 0, got -1.0"
-    for proc in (fresh(config=(TINY, bad)), workflow(folder, config=[TINY, bad])):
+    config = [TINY, bad]
+    for proc in (workflow(folder, config=config, fresh=True), workflow(folder, config=config)):
         assert proc.returncode == 1 and said in proc.stdout + proc.stderr, proc.stderr[-3000:]
