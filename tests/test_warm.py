@@ -289,7 +289,8 @@ def test_a_bare_call_says_how_to_use_it():
 
 # What only the fork server and the build use: a job's own process, which imports warm.py to
 # ask for its fork, goes without them.
-SERVER_MODULES = {"subprocess", "tempfile", "threading", "traceback", "runpy", "pathlib"}
+SERVER_MODULES = {"subprocess", "tempfile", "threading", "traceback", "runpy", "pathlib",
+                  "contextlib"}  # fmt: skip
 
 
 def test_a_jobs_process_imports_none_of_the_fork_servers_modules():
