@@ -1,7 +1,7 @@
 # Parameters of every computation in the report. Validated against config.schema.json
 # before any job runs; config/README.md documents each key.
 
-device:                     # the device the report is built for (a file that sets it replaces it whole)
+device:                     # the device the report is built for (of another name: m, f0|k, Q|zeta, h, d all given)
   name: source report       # the source report's toy: each section keeps its own grid of models
   m: 1.0                    # proof mass [kg]
   k: 1.0                    # stiffness k = m ω₀² per axis [N/m]; or f0 [Hz], not both

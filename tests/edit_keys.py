@@ -91,7 +91,7 @@ def edit_keys(keys, base, tiny):
     wrong, scheduled_by = {}, {}
     for key in keys:
         new, value = changed(cfg, schema, key)
-        layer.write_text(yaml.safe_dump(parameters.nested({key: value})))
+        layer.write_text(yaml.safe_dump(parameters.nested(_layer(key, value, new))))
         code, out = snakemake("--dry-run", *args, str(layer))
         assert code == 0, out[-3000:]
         want = downstream(readers(key, cfg, new), dot) - {"all"}
@@ -101,6 +101,15 @@ def edit_keys(keys, base, tiny):
             wrong[key] = {"want": sorted(want), "got": sorted(got)}
     os.remove(layer)
     return wrong, scheduled_by
+
+
+def _layer(key, value, new):
+    """The keys a layer sets to change `key` alone: a new device name comes with the device's
+    other quantities, unchanged, since a device of its own name gives them where it is named
+    (mems_accel.pipeline.config)."""
+    if key == "device.name":
+        return {f"device.{name}": v for name, v in new["device"].items()}
+    return {key: value}
 
 
 def leaf_keys():

@@ -134,8 +134,29 @@ def test_top_level_must_be_a_mapping():
 
 
 def test_an_unknown_motion_is_named():
-    with pytest.raises(config.ConfigError, match="'spinning' was unexpected"):
+    with pytest.raises(config.ConfigError, match="`dual_axis.spinning` .*: unknown key"):
         validate(with_value("dual_axis.spinning", {"gamma": 1.0}))
+
+
+@pytest.mark.parametrize(
+    ("text", "key", "line", "meant"),
+    [
+        ("# mine\nsingel_axis:\n  k: [4.0]\n", "singel_axis", 2, "single_axis"),
+        ("device:\n  name: my part\n  m: 2.0e-9\n  f_0: 12000.0\n", "device.f_0", 4, "device.f0"),
+    ],
+)
+def test_a_misspelt_key_is_named_at_its_own_line_with_the_key_it_resembles(
+    tmp_path, text, key, line, meant
+):
+    mine = tmp_path / "mine.yaml"
+    message = refusal(mine, text)
+    assert f"`{key}` ({mine}, line {line}): unknown key, did you mean `{meant}`?" in message
+
+
+def test_a_misspelt_key_on_the_command_line_blames_the_command_line():
+    with pytest.raises(config.ConfigError) as err:
+        config.load_layers([ROOT / paths.CONFIG], {"singel_axis": {"k": "[4.0]"}}, SCHEMA)
+    assert "`singel_axis` (the command line (--config)): unknown key" in str(err.value)
 
 
 def test_overrides_replace_single_keys_and_keep_the_rest():
@@ -222,12 +243,54 @@ def test_files_and_command_line_values_combine(tmp_path):
     assert cfg["single_axis"]["m"] == default()["single_axis"]["m"]
 
 
+MY_PART = (
+    "device:\n  name: my part\n  m: 2.0e-9\n  f0: 12000.0\n  Q: 3.0\n  h: 5.0e-4\n  d: 1.5e-4\n"
+)
+
+
 def test_a_device_file_replaces_the_default_stiffness_and_damping(tmp_path):
     mine = tmp_path / "mine.yaml"
-    mine.write_text("device:\n  name: my part\n  m: 2.0e-9\n  f0: 12000.0\n  Q: 3.0\n")
+    mine.write_text(MY_PART)
     cfg = config.load_layers([ROOT / paths.CONFIG, mine], {}, SCHEMA)
     assert {"f0", "Q"} <= set(cfg["device"]) and not {"k", "zeta"} & set(cfg["device"])
-    assert cfg["device"]["h"] == default()["device"]["h"]  # the keys the file leaves alone
+    assert cfg["device"] == config.read_yaml(mine)["device"]
+
+
+def default_line(key):
+    """The line of `device.key` in config/config.yaml, found in its text."""
+    lines = (ROOT / paths.CONFIG).read_text().splitlines()
+    start = lines.index(next(x for x in lines if x.startswith("device:")))
+    return next(n for n, x in enumerate(lines[start:], start + 1) if x.startswith(f"  {key}:"))
+
+
+@pytest.mark.parametrize(("left_out", "key"), [("f0", "k"), ("Q", "zeta"), ("h", "h"), ("m", "m")])
+def test_a_device_of_its_own_name_takes_no_quantity_from_the_default(tmp_path, left_out, key):
+    """A 2 µg part that leaves out its f0 would otherwise run at the toy's k = 1 N/m."""
+    text = "".join(x + "\n" for x in MY_PART.splitlines() if not x.startswith(f"  {left_out}:"))
+    mine = tmp_path / "mine.yaml"
+    message = refusal(mine, text)
+    value = default()["device"][key]
+    assert (
+        f"`device.{key}` ({ROOT / paths.CONFIG}, line {default_line(key)}): the device "
+        f"`my part` ({mine}, line 2) does not give its " in message
+    ), message
+    assert f"; this {value!r} is another device's" in message
+    assert len(message.splitlines()) == 3  # the one quantity, and the rule
+
+
+def test_a_later_layer_may_change_a_device_but_a_new_name_needs_a_whole_device(tmp_path):
+    mine, later = tmp_path / "mine.yaml", tmp_path / "later.yaml"
+    mine.write_text(MY_PART)
+    later.write_text("device:\n  zeta: 0.25\n")
+    cfg = config.load_layers([ROOT / paths.CONFIG, mine, later], {}, SCHEMA)
+    assert cfg["device"]["zeta"] == 0.25 and "Q" not in cfg["device"]
+    later.write_text("device:\n  name: my other part\n")
+    with pytest.raises(config.ConfigError) as err:
+        config.load_layers([ROOT / paths.CONFIG, mine, later], {}, SCHEMA)
+    for key in ("m", "f0", "Q", "h", "d"):
+        assert f"`device.{key}` ({mine}, line " in str(err.value)
+    cfg = config.load_layers([ROOT / paths.CONFIG], {"device": {"Q": "4"}}, SCHEMA)
+    assert cfg["device"]["Q"] == 4  # the source report's toy: a key at a time
 
 
 @pytest.mark.parametrize("pair", [("f0: 12000.0", "k: 11.4"), ("Q: 3.0", "zeta: 0.2")])

@@ -282,7 +282,9 @@ def test_a_declared_key_that_is_never_read_fails_the_step(tmp_path):
 
 def test_a_hand_run_follows_a_config_file_or_the_last_build_of_its_folder(tmp_path, monkeypatch):
     mine = tmp_path / "mine.yaml"
-    mine.write_text("device: {name: my part, m: 2.0e-9, f0: 12000.0, Q: 3.0}\n")
+    mine.write_text(
+        "device: {name: my part, m: 2.0e-9, f0: 12000.0, Q: 3.0, h: 500.0e-6, d: 150.0e-6}\n"
+    )
     monkeypatch.chdir(ROOT / "notebooks")
     params, _, _ = notebook.defaults("single_axis_sinusoidal", configfile=mine)
     assert params["device"]["name"] == "my part" and params["device"]["f0"] == 12000.0
@@ -317,7 +319,9 @@ def test_a_folder_named_by_hand_must_hold_its_own_build_record(tmp_path, monkeyp
         with pytest.raises(FileNotFoundError, match=r"`folder` .* holds no build record"):
             notebook.defaults("frequency_response", folder=wrong)
     mine = tmp_path / "mine.yaml"
-    mine.write_text("device: {name: my part}\n")
+    mine.write_text(
+        "device: {name: my part, m: 2.0e-9, f0: 12000.0, Q: 3.0, h: 500.0e-6, d: 150.0e-6}\n"
+    )
     params, inputs, _ = notebook.defaults("frequency_response", configfile=mine, folder="built")
     assert params["device"]["name"] == "my part"  # a configuration given: any folder will do
     assert all(Path(p).is_relative_to(ROOT / "notebooks" / "built") for p in inputs.values())

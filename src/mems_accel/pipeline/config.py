@@ -7,6 +7,7 @@ the rule it breaks and its source (file and line, or the command line), so a bad
 the workflow before any job runs.
 """
 
+import difflib
 import json
 import math
 import re
@@ -105,8 +106,11 @@ class Sources:
     def add_overrides(self, overrides):
         self._overrides = overrides
 
-    def describe(self, key_path):
-        """Where the value at `key_path` (a tuple of keys and indices) came from."""
+    def where(self, key_path, exact=False):
+        """``(layer, description)`` of where the value at `key_path` (a tuple of keys and
+        indices) was last set: `layer` counts the files in the order laid over each other, the
+        command line last.  A key no layer sets is described by the nearest section a layer
+        sets, or, with `exact` or where none does, as ``(None, "the schema's default")``."""
         keys = tuple(k for k in key_path if isinstance(k, str))
         node = self._overrides
         for depth, key in enumerate(keys):
@@ -114,12 +118,18 @@ class Sources:
                 break
             node = node[key]
             if depth == len(keys) - 1 or not isinstance(node, dict):
-                return COMMAND_LINE
-        for path, lines in reversed(self._files):
-            for n in range(len(keys), 0, -1):
+                return len(self._files), COMMAND_LINE
+        # The longest prefix first: a key an earlier file sets is not the later file's section.
+        for n in range(len(keys), len(keys) - 1 if exact else 0, -1):
+            for layer in reversed(range(len(self._files))):
+                path, lines = self._files[layer]
                 if keys[:n] in lines:
-                    return f"{path}, line {lines[keys[:n]]}"
-        return "the schema's default" if self._files else "the configuration"
+                    return layer, f"{path}, line {lines[keys[:n]]}"
+        return None, "the schema's default" if self._files else "the configuration"
+
+    def describe(self, key_path):
+        """Where the value at `key_path` came from (:meth:`where`)."""
+        return self.where(key_path)[1]
 
 
 def load_layers(files, overrides, schema):
@@ -135,7 +145,14 @@ def load_layers(files, overrides, schema):
         data = merge(_without_alternatives(data, layer), layer)
     overrides = typed(dict(overrides))
     sources.add_overrides(overrides)
-    return validate(merge(_without_alternatives(data, overrides), overrides), schema, sources)
+    data = validate(merge(_without_alternatives(data, overrides), overrides), schema, sources)
+    borrowed = [
+        f"  `{key}` ({where}): {why}" for key, where, why in _borrowed(data, schema, sources)
+    ]
+    if borrowed:
+        rule = f"  (a device of its own name gives {DEVICE_RULE} where it is named, or later)"
+        raise ConfigError("the configuration is invalid:\n" + "\n".join([*borrowed, rule]))
+    return data
 
 
 # Of two alternative keys a later layer's choice replaces the earlier one's.
@@ -157,6 +174,32 @@ def _without_alternatives(data, layer):
                     old.pop(other, None)
         data[section] = old
     return data
+
+
+# What describes a device, each quantity by one key or the other of a pair.
+DEVICE_QUANTITIES = (("m",), *ALTERNATIVES["device"], ("h",), ("d",))
+DEVICE_RULE = ", ".join(" or ".join(quantity) for quantity in DEVICE_QUANTITIES)
+
+
+def _borrowed(data, schema, sources):
+    """(key, source, message) of each quantity that a device of its own name takes from a
+    layer below the one that names it, or from the schema: another device's value, as the
+    source report's toy's k = 1 N/m would be for a 2 µg part that leaves out its f0."""
+    device = data.get("device", {})
+    if device.get("name") == schema["properties"]["device"]["properties"]["name"]["default"]:
+        return  # the source report's toy, whose quantities are the defaults
+    named, where_named = sources.where(("device", "name"), exact=True)
+    for quantity in DEVICE_QUANTITIES:
+        key = next(k for k in quantity if k in device)  # validate() saw one of each pair
+        layer, where = sources.where(("device", key), exact=True)
+        if layer is None or layer < named:
+            given = " or ".join(f"`{k}`" for k in quantity)
+            yield (
+                f"device.{key}",
+                where,
+                f"the device `{device['name']}` ({where_named}) does not give its {given}; "
+                f"this {device[key]!r} is another device's",
+            )
 
 
 def _key(path):
@@ -183,9 +226,25 @@ def _message(error):
         return f"must be of type {error.validator_value}, got {error.instance!r}"
     if error.validator == "enum":
         return f"must be one of {error.validator_value}, got {error.instance!r}"
-    if error.validator == "additionalProperties":
-        return error.message.replace("Additional properties are not allowed", "unknown key")
     return error.message
+
+
+def _error_lines(error, sources):
+    """The lines that report one schema error: one per unknown key, at that key's own line."""
+    path = tuple(error.absolute_path)
+    if error.validator != "additionalProperties":
+        where = sources.describe(path)
+        return [f"  `{_key(path)}` ({where}): {_message(error)} (rule: {error.validator})"]
+    known = list(error.schema.get("properties", {}))
+    lines = []
+    for extra in (k for k in error.instance if k not in known):
+        close = difflib.get_close_matches(str(extra), known, n=1)
+        hint = f", did you mean `{_key((*path, close[0]))}`?" if close else ""
+        lines.append(
+            f"  `{_key((*path, extra))}` ({sources.describe((*path, extra))}): unknown key"
+            f"{hint} (rule: additionalProperties)"
+        )
+    return lines
 
 
 def _with_defaults(instance, schema):
@@ -215,11 +274,7 @@ def validate(data, schema, sources=None):
         raise ConfigError("the configuration is invalid:\n" + "\n".join(not_finite))
     validator = jsonschema.Draft202012Validator(schema)
     errors = sorted(validator.iter_errors(data), key=lambda e: list(map(str, e.absolute_path)))
-    lines = [
-        f"  `{_key(e.absolute_path)}` ({sources.describe(tuple(e.absolute_path))}): "
-        f"{_message(e)} (rule: {e.validator})"
-        for e in errors
-    ]
+    lines = [line for error in errors for line in _error_lines(error, sources)]
     if not errors:
         lines = [
             f"  `{key}` ({sources.describe(tuple(key.split('.')))}): {message}"
