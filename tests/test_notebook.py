@@ -270,6 +270,10 @@ def test_reading_an_undeclared_key_fails_naming_it(tmp_path):
     with pytest.raises(notebook.NotebookFailed, match=r"`a\.undeclared` is not declared"):
         execute(source, {"a.b": 1}, {}, {}, tmp_path / "k.ipynb", tmp_path / "k.html")
     assert not (tmp_path / "k.ipynb").exists()
+    # A section none of whose keys is declared is undeclared itself, at its first reading.
+    source.write_text(KEYED + 'params["other"]["x"]\n')
+    with pytest.raises(notebook.NotebookFailed, match=r"`other` is not declared.*a section"):
+        execute(source, {"a.b": 1}, {}, {}, tmp_path / "k.ipynb", tmp_path / "k.html")
 
 
 def test_a_declared_key_that_is_never_read_fails_the_step(tmp_path):

@@ -102,7 +102,8 @@ class Recorded(dict):
         if not dict.__contains__(self, name):
             raise UndeclaredKey(
                 f"config key `{self._key(name)}` is not declared for step `{self.step}`: "
-                "add it to the step's keys in mems_accel/pipeline/steps.py"
+                "add it to the step's keys in mems_accel/pipeline/steps.py (a section: the "
+                "keys in it that the step reads)"
             )
         self.reads.add(self._key(name))
         return dict.__getitem__(self, name)
