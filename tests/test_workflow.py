@@ -171,11 +171,14 @@ def test_executed_notebooks_show_their_figures(tiny_build):
 
 @pytest.mark.slow
 def test_snakemake_report_bundles_every_figure_with_its_caption(tiny_build):
-    proc = workflow(tiny_build.root, "--report", "report.zip")
+    readme = (ROOT / "README.md").read_text()
+    command = re.search(r"`\.venv/bin/snakemake (--report (\S+))`", readme).groups()
+    proc = workflow(tiny_build.root, *command[0].split())  # as the README gives it
     assert proc.returncode == 0, proc.stderr[-3000:]
+    assert command[1].startswith(f"{paths.RESULTS}/")  # where Git ignores it
     import zipfile
 
-    with zipfile.ZipFile(tiny_build.root / "report.zip") as bundle:
+    with zipfile.ZipFile(tiny_build.root / command[1]) as bundle:
         names = bundle.namelist()
         (page,) = [n for n in names if n.endswith("report.html")]
         page = bundle.read(page).decode()
