@@ -127,7 +127,7 @@ linear_range = markdown_table(
     ],
     [
         (
-            f"assumed $\\zeta$ = {z:.3g}{ref_tag}" if z == zeta_dev else f"{z:.3g}",
+            f"assumed $\\zeta$ = {z:.4g}{ref_tag}" if z == zeta_dev else f"{z:.3g}",
             E,
             f / 1e3,
             f / cfg["f0"],
@@ -145,7 +145,8 @@ f = np.linspace(1.0, 1.5 * cfg["f0"], 3000)
 fig, axes = style.figure(1, 2, figsize=(7.2, 3.2))
 for color, zeta in zip(("C3", "C0", "C1", "C2"), [zeta_dev, *cfg["zeta"]]):
     r = linearity.response_ratio(2 * np.pi * f, omega0, zeta * omega0)
-    label = ("assumed " if zeta == zeta_dev else "") + rf"$\zeta = {zeta:.3g}$"
+    # The bound to four digits, as the text gives it: to three it would not give the rows' numbers.
+    label = ("assumed " if zeta == zeta_dev else "") + rf"$\zeta = {zeta:.4g}$"
     label += ref_tag if zeta == zeta_dev else ""
     for ax in axes:
         ax.plot(f / 1e3, 100 * (r - 1), color=color, label=label)
@@ -245,7 +246,7 @@ write_json(
         "gain_at_stated_undamped_db": fixed(gain_at_stated_undamped, 2),
         "needed_rel_tol_percent": f"{100 * needed_tol:.1f} %",
         "bandwidth_rel_tol_percent": f"{100 * cfg['bandwidth_rel_tol']:g} %",
-        "zeta_device": fixed(zeta_dev, 3),
+        "zeta_device": fixed(zeta_dev, 4),
         "Q_min": f"{Q_min:.2g}",
         "plus3db_device_khz": fixed(f_plus3 / 1e3, 2),
         "gain_at_stated_db": fixed(gain_at_stated, 2),
