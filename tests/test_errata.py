@@ -125,6 +125,7 @@ def test_the_missed_errata_are_there(collected):
         "heavy-mass",
         "velocity-squared",
         "initial-rest",
+        "above-the-maximum",
     } <= ids
 
 
@@ -362,6 +363,23 @@ def _gamma_max_scan(zeta, tol, n=2_000_001):
 @pytest.mark.parametrize("tol", [0.01, 0.05, 0.1])
 def test_exact_gamma_max_against_a_scan(zeta, tol):
     assert cl.gamma_max_exact(zeta, tol) == pytest.approx(_gamma_max_scan(zeta, tol), abs=4e-6)
+
+
+def _reading(zeta, y):
+    return 1 / math.sqrt((1 - y**2) ** 2 + (2 * zeta * y) ** 2)
+
+
+def test_with_light_damping_the_reading_returns_to_the_band_above_the_maximum():
+    r = cl.above_the_maximum(0.1, 0.05)
+    assert r["passed"] and (r["first"], r["lo"], r["hi"]) == ("0.221", "1.383", "1.419")
+    # By hand: at ζ = 0.1, D = x² − 1.96 x + 1 is 1/1.05² at x = 1.9114 and 1/0.95² at
+    # x = 2.0137, γ/ω₀ = 1.3825 and 1.4190; the reading between them, and just outside:
+    assert abs(_reading(0.1, 1.40) - 1) < 0.05
+    assert _reading(0.1, 1.37) > 1.05 and _reading(0.1, 1.43) < 0.95
+    # Above ζ_opt the peak stays within the band and the reading, once out, stays out.
+    y = np.linspace(1e-6, 3.0, 30001)
+    out = np.array([abs(_reading(0.7, v) - 1) > 0.05 for v in y])
+    assert out.any() and out[np.argmax(out) :].all()
 
 
 def test_zeta_opt_is_where_the_peak_touches_the_band():

@@ -199,3 +199,32 @@ def low_frequency(zeta=0.7, ratios=(0.01, 0.1)):
         "flat": ", ".join(f"{v:.4f}" for v in flat),
         "passed": bool(lim == 1 and all(abs(v - 1) < 0.01 for v in flat)),
     }
+
+
+def above_the_maximum(zeta=0.1, tol=0.05):
+    """Source §4: above γ_max the reading may come back into the band.
+
+    With light damping r rises through 1 + E to its resonance peak 1/(2ζ√(1 − ζ²)) and falls
+    through the band again beyond it: |r − 1| ≤ E for x between the larger roots of
+    D(x) = 1/(1 + E)² and D(x) = 1/(1 − E)², which a scan of r finds too.
+    """
+    b = 4 * zeta**2 - 2  # x² + b x + 1 − D_target = 0; b < 0, so −b + √disc does not cancel
+
+    def larger_root(target):
+        return float(np.sqrt((-b + np.sqrt(b * b - 4 * (1 - target))) / 2))
+
+    lo, hi = larger_root(1 / (1 + tol) ** 2), larger_root(1 / (1 - tol) ** 2)
+    first = gamma_max_exact(zeta, tol)
+    y = np.linspace(0.0, 3.0, 300001)  # γ/ω₀
+    inside = np.abs(1 / np.sqrt((1 - y**2) ** 2 + 4 * zeta**2 * y**2) - 1) <= tol
+    edges = y[1:][np.diff(inside.astype(int)) != 0]  # where the scan leaves or enters the band
+    scanned = len(edges) == 3 and np.allclose(edges, [first, lo, hi], atol=2 * y[1])
+    return {
+        "zeta": f"{zeta:g}",
+        "E": f"{tol:g}",
+        "first": f"{first:.3f}",
+        "peak": f"{1 / (2 * zeta * np.sqrt(1 - zeta**2)):.2f}",
+        "lo": f"{lo:.3f}",
+        "hi": f"{hi:.3f}",
+        "passed": bool(first < lo < hi and scanned),
+    }

@@ -142,6 +142,23 @@ errata:
     and $t^6 \ddot f_2 \to [[tail]]$: it dies out, leaving no steady state to split off.
   compute: claims_single_axis:polynomial_split
 
+- id: doubled-word
+  where: source §2.2.2
+  class: typo
+  quote: 'We confirmed the correctness of of our analytical solution'
+  correction: '"the correctness of our analytical solution".'
+  check: 'The sentence is found verbatim in the source text by the tests.'
+  compute: quotation
+
+- id: the-see
+  where: source §3.1.1
+  class: typo
+  quote: 'The see this behaviour for large ω_0'
+  prints: 'The see this behaviour for large $\omega_0$'
+  correction: '"To see this behaviour".'
+  check: 'The sentence is found verbatim in the source text by the tests.'
+  compute: quotation
+
 - id: velocity-squared
   where: source eq. (11)
   class: error
@@ -237,6 +254,18 @@ errata:
     $d\,R(\theta + q_3)(\pm 1, \pm 1)/\sqrt{2}$ and $(h/\sqrt{2})R(\theta)(\pm 1, \pm 1)/\sqrt{2}$:
     nothing is missing.
   compute: claims_dual_axis:vertices_complete
+
+- id: packaging-vertex-brackets
+  where: source eqs. (16)–(19)
+  class: typo
+  quote: '\cos(\pi/4 - \theta))'
+  also: ['\cos(\pi/4 + \theta))', '\sin(\pi/4 + \theta))']
+  math: true
+  correction: >-
+    One closing bracket, $\cos(\pi/4 - \theta)$, and likewise in the first component of each
+    packaging vertex $\underline{\beta}_j$.
+  check: 'The first components of the four $\underline{\beta}_j$ are found verbatim in the source text by the tests.'
+  compute: quotation
 
 - id: diagonal-length
   where: source Fig. 5 caption
@@ -339,6 +368,22 @@ errata:
     $\partial^2 U/\partial q_i\,\partial q_3 = 0$ at rest ($i = 1, 2$, even for unequal $k_j$):
     a turn drives $q_3$ alone at linear order.
   compute: claims_dual_axis:turning_packaging
+
+- id: above-the-maximum
+  where: source §4, before eq. (42)
+  class: ambiguity
+  quote: 'above the maximum, linearity (equations (40), (41)) no longer holds'
+  correction: >-
+    True of the first crossing, which is how $\gamma_{\mathrm{max}}$ is defined here. Where the
+    resonance peak of the reading exceeds $1 + E$ (damping below $\zeta_{\mathrm{opt}}$), the
+    reading falls back through the band beyond the peak, and a band of higher $\gamma$ reads
+    within $E$ again.
+  check: >-
+    At $\zeta = [[zeta]]$ and $E = [[E]]$ the reading $\omega_0^2 A/(\gamma^2 F)$ leaves the band
+    at $\gamma/\omega_0 = [[first]]$, peaks at [[peak]], and is within $1 \pm E$ again from
+    $\gamma/\omega_0 = [[lo]]$ to [[hi]]: the roots of the band's two edges, and a scan of the
+    reading, agree.
+  compute: claims_linearity:above_the_maximum
 
 - id: percentage-error
   where: source §4, before eq. (42)
