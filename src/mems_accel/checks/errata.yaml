@@ -179,7 +179,11 @@ errata:
   quote: '\dot{q}_3^2 + 2\dot{\theta}\dot{q}'
   math: true
   occurs: 3
-  correction: '$\Omega_z^2 = [[full]]$; the cross term is $2\dot\theta\dot q_3$.'
+  correction: >-
+    $\Omega_z^2 = [[full]]$; the cross term is $2\dot\theta\dot q_3$. Source eq. (13) writes
+    $\to$, keeping what enters the equations of motion, so dropping $\dot\theta^2$ is not counted
+    as an error there, unlike the $=$ of source eq. (3); eq. (14) drops it with the packaging's
+    translation terms, as eq. (11) does.
   check: >-
     $(\dot\theta + \dot q_3)^2 - (\dot q_3^2 + 2\dot\theta\dot q_3) = [[gap]]$, which no
     $\dot q_i$ enters: dropping it leaves the equations of motion unchanged.
