@@ -263,7 +263,9 @@ def default_line(key):
     return next(n for n, x in enumerate(lines[start:], start + 1) if x.startswith(f"  {key}:"))
 
 
-@pytest.mark.parametrize(("left_out", "key"), [("f0", "k"), ("Q", "zeta"), ("h", "h"), ("m", "m")])
+@pytest.mark.parametrize(
+    ("left_out", "key"), [("f0", "k"), ("Q", "zeta"), ("h", "h"), ("m", "m"), ("d", "d")]
+)
 def test_a_device_of_its_own_name_takes_no_quantity_from_the_default(tmp_path, left_out, key):
     """A 2 µg part that leaves out its f0 would otherwise run at the toy's k = 1 N/m."""
     text = "".join(x + "\n" for x in MY_PART.splitlines() if not x.startswith(f"  {left_out}:"))
@@ -275,7 +277,8 @@ def test_a_device_of_its_own_name_takes_no_quantity_from_the_default(tmp_path, l
         f"`my part` ({mine}, line 2) does not give its " in message
     ), message
     assert f"; this {value!r} is another device's" in message
-    assert len(message.splitlines()) == 3  # the one quantity, and the rule
+    # The one quantity and the rule; for d, first the bound the toy's d breaks in this packaging.
+    assert len(message.splitlines()) == 3 + (key == "d"), message
 
 
 def test_a_later_layer_may_change_a_device_but_a_new_name_needs_a_whole_device(tmp_path):

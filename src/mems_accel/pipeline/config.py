@@ -145,12 +145,21 @@ def load_layers(files, overrides, schema):
         data = merge(_without_alternatives(data, layer), layer)
     overrides = typed(dict(overrides))
     sources.add_overrides(overrides)
-    data = validate(merge(_without_alternatives(data, overrides), overrides), schema, sources)
+    data = merge(_without_alternatives(data, overrides), overrides)
+    # Told beside the schema's errors too: a borrowed value can be why one breaks a rule (the
+    # toy's d = 0.3 m is not below the h/√2 of a 500 µm packaging).
     borrowed = [
-        f"  `{key}` ({where}): {why}" for key, where, why in _borrowed(data, schema, sources)
+        f"  `{key}` ({where}): {why}"
+        for key, where, why in _borrowed(_with_defaults(data, schema), schema, sources)
     ]
+    rule = f"  (a device of its own name gives {DEVICE_RULE} where it is named, or later)"
+    try:
+        data = validate(data, schema, sources)
+    except ConfigError as err:
+        raise ConfigError(
+            "\n".join([str(err), *borrowed, rule] if borrowed else [str(err)])
+        ) from None
     if borrowed:
-        rule = f"  (a device of its own name gives {DEVICE_RULE} where it is named, or later)"
         raise ConfigError("the configuration is invalid:\n" + "\n".join([*borrowed, rule]))
     return data
 
@@ -185,12 +194,15 @@ def _borrowed(data, schema, sources):
     """(key, source, message) of each quantity that a device of its own name takes from a
     layer below the one that names it, or from the schema: another device's value, as the
     source report's toy's k = 1 N/m would be for a 2 µg part that leaves out its f0."""
-    device = data.get("device", {})
-    if device.get("name") == schema["properties"]["device"]["properties"]["name"]["default"]:
+    device = data.get("device")
+    toy = schema["properties"]["device"]["properties"]["name"]["default"]
+    if not isinstance(device, dict) or device.get("name", toy) == toy:
         return  # the source report's toy, whose quantities are the defaults
     named, where_named = sources.where(("device", "name"), exact=True)
     for quantity in DEVICE_QUANTITIES:
-        key = next(k for k in quantity if k in device)  # validate() saw one of each pair
+        key = next((k for k in quantity if k in device), None)
+        if key is None:
+            continue  # neither key of a pair: validate() says so
         layer, where = sources.where(("device", key), exact=True)
         if layer is None or layer < named:
             given = " or ".join(f"`{k}`" for k in quantity)
