@@ -296,6 +296,27 @@ def test_a_later_layer_may_change_a_device_but_a_new_name_needs_a_whole_device(t
     assert cfg["device"]["Q"] == 4  # the source report's toy: a key at a time
 
 
+def test_naming_a_device_again_keeps_the_device_it_names(tmp_path):
+    mine, later = tmp_path / "mine.yaml", tmp_path / "later.yaml"
+    mine.write_text(MY_PART)
+    later.write_text("device:\n  name: my part\n  zeta: 0.25\n")
+    cfg = config.load_layers([ROOT / paths.CONFIG, mine, later], {}, SCHEMA)
+    assert cfg["device"]["zeta"] == 0.25 and cfg["device"]["m"] == 2e-9
+    cfg = config.load_layers([ROOT / paths.CONFIG, mine], {"device": {"name": "my part"}}, SCHEMA)
+    assert cfg["device"]["f0"] == 12000.0
+
+
+def test_a_bad_value_is_named_where_its_key_is_set_not_where_a_later_file_sets_its_section(
+    tmp_path,
+):
+    mine, later = tmp_path / "mine.yaml", tmp_path / "later.yaml"
+    mine.write_text("device:\n  m: -1.0\n")
+    later.write_text("device:\n  zeta: 0.25\n")
+    with pytest.raises(config.ConfigError) as err:
+        config.load_layers([ROOT / paths.CONFIG, mine, later], {}, SCHEMA)
+    assert f"`device.m` ({mine}, line 2): must be > 0" in str(err.value)
+
+
 @pytest.mark.parametrize("pair", [("f0: 12000.0", "k: 11.4"), ("Q: 3.0", "zeta: 0.2")])
 def test_two_alternatives_in_one_file_are_named_with_the_file_and_line(tmp_path, pair):
     mine = tmp_path / "mine.yaml"

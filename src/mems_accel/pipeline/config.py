@@ -134,7 +134,7 @@ class Sources:
 
 def load_layers(files, overrides, schema):
     """Read `files` in order, lay the typed `overrides` over them, validate against `schema`."""
-    data, sources = {}, Sources()
+    data, sources, layers = {}, Sources(), []
     for path in files:
         layer = read_yaml(path)
         if not isinstance(layer, dict):
@@ -142,15 +142,17 @@ def load_layers(files, overrides, schema):
                 f"{path}: the top level must be a mapping of sections, got {type(layer).__name__}"
             )
         sources.add_file(path, layer)
+        layers.append(layer)
         data = merge(_without_alternatives(data, layer), layer)
     overrides = typed(dict(overrides))
     sources.add_overrides(overrides)
+    layers.append(overrides)
     data = merge(_without_alternatives(data, overrides), overrides)
     # Told beside the schema's errors too: a borrowed value can be why one breaks a rule (the
     # toy's d = 0.3 m is not below the h/√2 of a 500 µm packaging).
     borrowed = [
         f"  `{key}` ({where}): {why}"
-        for key, where, why in _borrowed(_with_defaults(data, schema), schema, sources)
+        for key, where, why in _borrowed(_with_defaults(data, schema), schema, sources, layers)
     ]
     rule = f"  (a device of its own name gives {DEVICE_RULE} where it is named, or later)"
     try:
@@ -190,21 +192,35 @@ DEVICE_QUANTITIES = (("m",), *ALTERNATIVES["device"], ("h",), ("d",))
 DEVICE_RULE = ", ".join(" or ".join(quantity) for quantity in DEVICE_QUANTITIES)
 
 
-def _borrowed(data, schema, sources):
+def _named_since(layers, name):
+    """The lowest of the last layers that each name the device `name`, if they give a name at
+    all: from there up the device is the one of that name (the same name given again names the
+    same device); None if no layer names it."""
+    since = None
+    for index in reversed(range(len(layers))):
+        device = layers[index].get("device")
+        if isinstance(device, dict) and "name" in device:
+            if device["name"] != name:
+                break
+            since = index
+    return since
+
+
+def _borrowed(data, schema, sources, layers):
     """(key, source, message) of each quantity that a device of its own name takes from a
-    layer below the one that names it, or from the schema: another device's value, as the
+    layer below the ones that name it, or from the schema: another device's value, as the
     source report's toy's k = 1 N/m would be for a 2 µg part that leaves out its f0."""
     device = data.get("device")
     toy = schema["properties"]["device"]["properties"]["name"]["default"]
     if not isinstance(device, dict) or device.get("name", toy) == toy:
         return  # the source report's toy, whose quantities are the defaults
-    named, where_named = sources.where(("device", "name"), exact=True)
+    since, where_named = _named_since(layers, device["name"]), sources.describe(("device", "name"))
     for quantity in DEVICE_QUANTITIES:
         key = next((k for k in quantity if k in device), None)
         if key is None:
             continue  # neither key of a pair: validate() says so
         layer, where = sources.where(("device", key), exact=True)
-        if layer is None or layer < named:
+        if layer is None or layer < since:
             given = " or ".join(f"`{k}`" for k in quantity)
             yield (
                 f"device.{key}",
