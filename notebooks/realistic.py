@@ -57,6 +57,9 @@ require(
     f"at least {needed_tol:.4f} is needed",
 )
 Q_min = 1 / (2 * zeta_dev)
+# The bound to four digits wherever it is printed: to three (0.106) it would not give the
+# numbers of Table 9's rows, which use it unrounded.
+zeta_dev_text = f"{zeta_dev:.4g}"
 f_plus3 = single_axis.gain_crossing(zeta_dev) * cfg["f0"]
 gain_at_stated = single_axis.gain_db(1.0, zeta_dev, x_stated)
 gain_at_stated_undamped = single_axis.gain_db(1.0, 0.0, x_stated)
@@ -127,7 +130,7 @@ linear_range = markdown_table(
     ],
     [
         (
-            f"assumed $\\zeta$ = {z:.4g}{ref_tag}" if z == zeta_dev else f"{z:.3g}",
+            f"assumed $\\zeta$ = {zeta_dev_text}{ref_tag}" if z == zeta_dev else f"{z:.3g}",
             E,
             f / 1e3,
             f / cfg["f0"],
@@ -145,9 +148,9 @@ f = np.linspace(1.0, 1.5 * cfg["f0"], 3000)
 fig, axes = style.figure(1, 2, figsize=(7.2, 3.2))
 for color, zeta in zip(("C3", "C0", "C1", "C2"), [zeta_dev, *cfg["zeta"]]):
     r = linearity.response_ratio(2 * np.pi * f, omega0, zeta * omega0)
-    # The bound to four digits, as the text gives it: to three it would not give the rows' numbers.
-    label = ("assumed " if zeta == zeta_dev else "") + rf"$\zeta = {zeta:.4g}$"
-    label += ref_tag if zeta == zeta_dev else ""
+    label = rf"$\zeta = {zeta:.3g}$"
+    if zeta == zeta_dev:
+        label = rf"assumed $\zeta = {zeta_dev_text}$" + ref_tag
     for ax in axes:
         ax.plot(f / 1e3, 100 * (r - 1), color=color, label=label)
 for E in cfg["E"]:
@@ -246,7 +249,7 @@ write_json(
         "gain_at_stated_undamped_db": fixed(gain_at_stated_undamped, 2),
         "needed_rel_tol_percent": f"{100 * needed_tol:.1f} %",
         "bandwidth_rel_tol_percent": f"{100 * cfg['bandwidth_rel_tol']:g} %",
-        "zeta_device": fixed(zeta_dev, 4),
+        "zeta_device": zeta_dev_text,
         "Q_min": f"{Q_min:.2g}",
         "plus3db_device_khz": fixed(f_plus3 / 1e3, 2),
         "gain_at_stated_db": fixed(gain_at_stated, 2),

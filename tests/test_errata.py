@@ -376,10 +376,12 @@ def test_with_light_damping_the_reading_returns_to_the_band_above_the_maximum():
     # x = 2.0137, γ/ω₀ = 1.3825 and 1.4190; the reading between them, and just outside:
     assert abs(_reading(0.1, 1.40) - 1) < 0.05
     assert _reading(0.1, 1.37) > 1.05 and _reading(0.1, 1.43) < 0.95
-    # Above ζ_opt the peak stays within the band and the reading, once out, stays out.
+    # Above ζ_opt (0.590 at E = 0.05) the peak stays within the band and the reading, once out,
+    # stays out: there the claim of the source holds, and the check finds no return.
     y = np.linspace(1e-6, 3.0, 30001)
     out = np.array([abs(_reading(0.7, v) - 1) > 0.05 for v in y])
     assert out.any() and out[np.argmax(out) :].all()
+    assert not cl.above_the_maximum(0.7, 0.05)["passed"]
 
 
 def test_zeta_opt_is_where_the_peak_touches_the_band():

@@ -210,8 +210,9 @@ def above_the_maximum(zeta=0.1, tol=0.05):
     """
     b = 4 * zeta**2 - 2  # x² + b x + 1 − D_target = 0; b < 0, so −b + √disc does not cancel
 
-    def larger_root(target):
-        return float(np.sqrt((-b + np.sqrt(b * b - 4 * (1 - target))) / 2))
+    def larger_root(target):  # nan where D never reaches the target: the peak stays inside
+        disc = b * b - 4 * (1 - target)
+        return float(np.sqrt((-b + np.sqrt(disc)) / 2)) if disc >= 0 else float("nan")
 
     lo, hi = larger_root(1 / (1 + tol) ** 2), larger_root(1 / (1 - tol) ** 2)
     first = gamma_max_exact(zeta, tol)

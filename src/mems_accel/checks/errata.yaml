@@ -384,7 +384,7 @@ errata:
     within $E$ again.
   check: >-
     At $\zeta = [[zeta]]$ and $E = [[E]]$ the reading $\omega_0^2 A/(\gamma^2 F)$ leaves the band
-    at $\gamma/\omega_0 = [[first]]$, peaks at [[peak]], and is within $1 \pm E$ again from
+    at $\gamma/\omega_0 = [[first]]$, rises to a peak of [[peak]], and is within $1 \pm E$ again from
     $\gamma/\omega_0 = [[lo]]$ to [[hi]]: the roots of the band's two edges, and a scan of the
     reading, agree.
   compute: claims_linearity:above_the_maximum
