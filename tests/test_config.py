@@ -366,6 +366,18 @@ def test_a_number_yaml_1_1_reads_as_text_is_the_number_where_the_schema_wants_on
     assert cfg["device"]["name"] == "2e-9"  # a name is text, whatever it looks like
 
 
+@pytest.mark.parametrize(("written", "read"), [("1005", "1005"), ("yes", "True"), ("2.5", "2.5")])
+def test_a_name_yaml_reads_as_a_number_or_truth_value_is_refused_with_how_to_quote_it(
+    tmp_path, written, read
+):
+    mine = tmp_path / "mine.yaml"
+    message = refusal(mine, f"device:\n  name: {written}\n")
+    assert f"`device.name` ({mine}, line 2): must be of type string, got {read} (YAML" in message
+    assert "quote it to give text" in message
+    mine.write_text(f"device:\n  name: '{written}'\n" + MY_PART.split("\n", 2)[2])
+    assert config.load_layers([ROOT / paths.CONFIG, mine], {}, SCHEMA)["device"]["name"] == written
+
+
 def test_a_number_from_the_command_line_reads_as_a_number():
     cfg = config.load_layers([ROOT / paths.CONFIG], {"single_axis": {"m": "3e-6"}}, SCHEMA)
     assert cfg["single_axis"]["m"] == 3 * 10.0**-6

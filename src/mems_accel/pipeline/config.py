@@ -251,7 +251,10 @@ def _message(error):
         bound = _BOUNDS[error.validator].format(error.validator_value)
         return f"must be {bound}, got {error.instance!r}"
     if error.validator == "type":
-        return f"must be of type {error.validator_value}, got {error.instance!r}"
+        message = f"must be of type {error.validator_value}, got {error.instance!r}"
+        if error.validator_value == "string" and isinstance(error.instance, (bool, int, float)):
+            message += " (YAML reads it as a number or a truth value: quote it to give text)"
+        return message
     if error.validator == "enum":
         return f"must be one of {error.validator_value}, got {error.instance!r}"
     return error.message
