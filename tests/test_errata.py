@@ -353,20 +353,20 @@ def test_polynomial_drive():
     assert cs.h_cancels()["passed"]
 
 
+def _reading(zeta, y):
+    """ω₀²A/(γ²F) at γ/ω₀ = `y` (a number or an array)."""
+    return 1 / np.sqrt((1 - y**2) ** 2 + (2 * zeta * y) ** 2)
+
+
 def _gamma_max_scan(zeta, tol, n=2_000_001):
     x = np.linspace(1e-9, 4.0, n)
-    r = 1 / np.sqrt((1 - x**2) ** 2 + (2 * zeta * x) ** 2)
-    return x[np.argmax(np.abs(r - 1) > tol)]
+    return x[np.argmax(np.abs(_reading(zeta, x) - 1) > tol)]
 
 
 @pytest.mark.parametrize("zeta", [0.0, 0.05, 0.3, 0.58, 0.6, 0.707, 1.0, 3.0])
 @pytest.mark.parametrize("tol", [0.01, 0.05, 0.1])
 def test_exact_gamma_max_against_a_scan(zeta, tol):
     assert cl.gamma_max_exact(zeta, tol) == pytest.approx(_gamma_max_scan(zeta, tol), abs=4e-6)
-
-
-def _reading(zeta, y):
-    return 1 / math.sqrt((1 - y**2) ** 2 + (2 * zeta * y) ** 2)
 
 
 def test_with_light_damping_the_reading_returns_to_the_band_above_the_maximum():
@@ -379,7 +379,7 @@ def test_with_light_damping_the_reading_returns_to_the_band_above_the_maximum():
     # Above ζ_opt (0.590 at E = 0.05) the peak stays within the band and the reading, once out,
     # stays out: there the claim of the source holds, and the check finds no return.
     y = np.linspace(1e-6, 3.0, 30001)
-    out = np.array([abs(_reading(0.7, v) - 1) > 0.05 for v in y])
+    out = np.abs(_reading(0.7, y) - 1) > 0.05
     assert out.any() and out[np.argmax(out) :].all()
     assert not cl.above_the_maximum(0.7, 0.05)["passed"]
 

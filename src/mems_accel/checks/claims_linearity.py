@@ -35,17 +35,22 @@ def gamma_max_exact(zeta, tol):
     float
         γ_max/ω₀ (dimensionless).
     """
-    b = 4 * zeta**2 - 2  # x² + b x + 1 − D_target = 0
     for target in (1 / (1 + tol) ** 2, 1 / (1 - tol) ** 2):
-        disc = b * b - 4 * (1 - target)
-        if disc < 0:
-            continue
-        # The larger root first, then the other from the product 1 − D_target: no cancellation.
-        big = -(b + np.copysign(np.sqrt(disc), b)) / 2
-        roots = [x for x in (big, (1 - target) / big) if x > 0]
+        roots = [x for x in _roots(zeta, target) if x > 0]
         if roots:
             return float(np.sqrt(min(roots)))
     raise AssertionError("the lower band is always crossed")  # D → ∞ as x → ∞
+
+
+def _roots(zeta, target):
+    """The roots x of D(x) = `target`, D = (1 − x)² + 4ζ²x, or none where D never reaches it."""
+    b = 4 * zeta**2 - 2  # x² + b x + 1 − D_target = 0
+    disc = b * b - 4 * (1 - target)
+    if disc < 0:
+        return ()
+    # The larger root first, then the other from the product 1 − D_target: no cancellation.
+    big = -(b + np.copysign(np.sqrt(disc), b)) / 2
+    return big, (1 - target) / big
 
 
 def gamma_max_series(zeta, tol):
@@ -208,11 +213,10 @@ def above_the_maximum(zeta=0.1, tol=0.05):
     through the band again beyond it: |r − 1| ≤ E for x between the larger roots of
     D(x) = 1/(1 + E)² and D(x) = 1/(1 − E)², which a scan of r finds too.
     """
-    b = 4 * zeta**2 - 2  # x² + b x + 1 − D_target = 0; b < 0, so −b + √disc does not cancel
 
     def larger_root(target):  # nan where D never reaches the target: the peak stays inside
-        disc = b * b - 4 * (1 - target)
-        return float(np.sqrt((-b + np.sqrt(disc)) / 2)) if disc >= 0 else float("nan")
+        roots = _roots(zeta, target)
+        return float(np.sqrt(max(roots))) if roots else float("nan")
 
     lo, hi = larger_root(1 / (1 + tol) ** 2), larger_root(1 / (1 - tol) ** 2)
     first = gamma_max_exact(zeta, tol)
