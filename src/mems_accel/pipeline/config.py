@@ -158,9 +158,9 @@ def load_layers(files, overrides, schema):
     try:
         data = validate(data, schema, sources)
     except ConfigError as err:
-        raise ConfigError(
-            "\n".join([str(err), *borrowed, rule] if borrowed else [str(err)])
-        ) from None
+        if not borrowed:
+            raise
+        raise ConfigError("\n".join([str(err), *borrowed, rule])) from None
     if borrowed:
         raise ConfigError("the configuration is invalid:\n" + "\n".join([*borrowed, rule]))
     return data
