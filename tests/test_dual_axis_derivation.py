@@ -118,7 +118,7 @@ def test_moving_with_the_packaging_nothing_acts_and_the_turn_rate_only_couples()
     # By hand: at q = q̇ = 0 the mass moves rigidly with the packaging (ℓ_j = ℓ0, ℓ̇_j = 0)
     assert acc == -sm.Matrix(da.R[6:])
     # By hand: the dampers resist the velocity relative to the turning packaging,
-    # q̇ − θ̇ ẑ × q, with 2c per translation (two springs at 45° each), so the θ̇ terms of
+    # q̇ − θ̇ ẑ × q, with 2c per translation (four dampers at 45°, c/2 each), so the θ̇ terms of
     # m(q̈₁, q̈₂) are 2c θ̇ (−q₂, q₁) and the rotation q₃ does not enter them.
     assert coupling == 2 * da.c / da.m * sm.Matrix([[0, -1, 0], [1, 0, 0]])
     # The Newton–Euler route agrees: its residuals vanish there at random states.

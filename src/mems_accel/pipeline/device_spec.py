@@ -100,7 +100,8 @@ class Device:
 
     def dual_axis_springs(self, k):
         """The four springs' constant [N/m]: the dual-axis section's `k` for the source
-        report's toy, else k/2 of this device (two springs act along each axis: ω_t = ω₀)."""
+        report's toy, else k/2 of this device (each of the four gives half its stiffness to each
+        axis, k along each in all: ω_t = ω₀)."""
         return k if self.source else self.k / 2
 
     def dual_axis_time(self, k):
