@@ -87,14 +87,14 @@ def edit_each(modules, base, tiny):
     checkout = manifest.project_copy(base / "checkout", ROOT)
     build = base / "build"
     shutil.copytree(tiny, build, symlinks=True)
+    _move_records(build, checkout)
     snakemake = ForkedSnakemake(build)
     # Every parse walks the same files' imports: walked once here, each fork has them, and
     # walks again only the file it edits (its size and time are new).
     sources = [*(checkout / "notebooks").glob("*.py"), *(checkout / paths.PACKAGE).rglob("*.py")]
     deps.closure(sources, checkout / "src")
-    # mtime only: the copy's source paths differ from those the tiny build recorded.
-    args = ["-s", str(checkout / "Snakefile"), "--configfile", str(TINY), "--cores", "1",
-            "--rerun-triggers", "mtime"]  # fmt: skip
+    # Snakemake's default rerun triggers, as a user's build runs with.
+    args = ["-s", str(checkout / "Snakefile"), "--configfile", str(TINY), "--cores", "1"]
     assert snakemake("--touch", *args)[0] == 0
     code, dot = snakemake("--rulegraph", *args)
     dot = dot[dot.index("digraph") :]
@@ -115,6 +115,20 @@ def edit_each(modules, base, tiny):
         if got != want - {"all"}:
             wrong[name] = {"want": sorted(want), "got": sorted(got)}
     return wrong, scheduled_by
+
+
+def _move_records(build, checkout):
+    """Snakemake's records of the jobs of `build` (its metadata), each of this checkout's paths
+    replaced by the copy's: as if the build had been made from `checkout`, whose files the
+    edits change.  Otherwise the trigger on each job's input files would rerun every job.  A
+    record missed here reruns its job, so it fails the test; it cannot hide a rerun."""
+    moved = 0
+    for record in (build / ".snakemake" / "metadata").iterdir():
+        text = record.read_text()
+        if f"{ROOT}/" in text:
+            record.write_text(text.replace(f"{ROOT}/", f"{checkout}/"))
+            moved += 1
+    assert moved, f"no record of {build} names {ROOT}"
 
 
 def _edit(path):
