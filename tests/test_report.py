@@ -59,7 +59,8 @@ def test_placeholders_resolve_as_links_and_items_are_numbered(results):
     staged = tmp / paths.staged("figures/workflow_graph.png")
     staged.parent.mkdir(parents=True)
     staged.write_bytes(b"\x89PNG\r\n\x1a\n")
-    (tmp / "results" / "nb" / "tables.json").write_text(json.dumps({"t": "| a |\n|--:|\n| 1 |"}))
+    table = "| a |\n|--:|\n| 1, {{ref:sec.later}} |"  # a cell may name a section
+    (tmp / "results" / "nb" / "tables.json").write_text(json.dumps({"t": table}))
     text = SOURCE.replace("{fig}", "figures/workflow_graph.png")
     out = report.resolve(text, "typst", resolver)
     # Numbers follow the order of the labels; every reference links to its anchor, and is
@@ -72,6 +73,7 @@ def test_placeholders_resolve_as_links_and_items_are_numbered(results):
     assert "Error $3\\times10^{-9}$" in out
     assert r"$\gamma_{\mathrm{max}}$ and a $q_{ij}$" in out  # a word, not two indices, upright
     assert ": **Table\u00a01.** A table. {#tbl-t}" in out
+    assert "| 1, [Section\u00a01.1](#sec-later) |" in out
     # The provenance comes from the step registry and links to the executed notebook.
     assert (
         "**Figure\u00a01.** A figure with $\\sqrt{E}$ [`notebooks/workflow_graph.py`]"
@@ -98,6 +100,22 @@ def test_missing_values_fail_with_a_clear_message(results, text, message):
     resolver, tmp = results
     with pytest.raises(report.ReportError, match=message):
         report.resolve(text, "typst", resolver)
+
+
+@pytest.mark.parametrize(
+    "cell,message",
+    [
+        ("{{ref:sec.nothing}}", "names no equation, figure"),
+        ("{{num:nb.err}}", "unresolved placeholders"),  # only references, not values
+    ],
+)
+def test_a_table_cell_may_name_only_what_the_report_numbers(results, cell, message):
+    resolver, tmp = results
+    (tmp / "results" / "nb" / "tables.json").write_text(
+        json.dumps({"t": f"| a |\n|--|\n| {cell} |"})
+    )
+    with pytest.raises(report.ReportError, match=message):
+        report.resolve("{{tab:nb.t}}\n\n: A table. {#tbl-t}\n", "typst", resolver)
 
 
 def test_math_pandoc_cannot_convert_is_an_error(results):

@@ -196,4 +196,12 @@ def inline(p, labels, resolver):
         )
     if kind == "eq":
         return "$" + _latex(resolver.lookup("eq", notebook, key)) + "$"
-    return minus_signs(str(resolver.lookup(kind, notebook, key)))
+    text = minus_signs(str(resolver.lookup(kind, notebook, key)))
+    if kind == "tab":  # a table's cells may name the report's sections, figures and tables
+        text = PLACEHOLDER.sub(lambda q: _ref_only(q, labels), text)
+    return text
+
+
+def _ref_only(p, labels):
+    """The link of a ``{{ref:…}}`` placeholder; any other placeholder as it stands."""
+    return inline(p, labels, None) if p[1] == "ref" else p[0]
