@@ -123,7 +123,7 @@ linear_range = markdown_table(
         Column("$\\zeta$", "", text, width=6),  # room for "assumed ζ = …" on one line
         Column("$E$", "", significant(1)),
         Column("linear up to", "kHz", significant(3)),
-        Column("fraction of $f_\\mathrm{res}$", "", decimals(3)),
+        Column("fraction of $\\omega_0/2\\pi$", "", decimals(3)),
         Column("side", "", text, align="center"),
         Column("noise density", ug_rthz, significant(3)),
         Column("noise over the band", "mg rms", significant(3)),

@@ -130,7 +130,7 @@ numbers = {  # written with the fidelity numbers below
 # Quasi-statically $q_1 \approx -\ddot f_2/\omega_0^2$, so $-\omega_0^2 q_1$ is the device's
 # reading of the packaging acceleration.  Its peak error relative to $\max|\ddot f_2|$ is given
 # for each device, and, at fixed $\zeta$, the $\omega_0$ above which it stays within the target,
-# read in two ways: raw, and against $\ddot f_2(t - \tau)$ with the constant delay $\tau$ that
+# read in two ways: raw, and against $\ddot f_2(t - \tau^*)$ with the constant delay $\tau^*$ that
 # minimises the peak error (the waveform error once a known latency is admitted).  The raw
 # search starts at `fidelity_omega0_start`; the compensated one just above the raw result,
 # since compensating can only lower the error.
@@ -204,11 +204,12 @@ fig.tight_layout()
 style.savefig(fig, outputs["polynomial_fidelity"])
 
 # %%
+in_table = significant(3)  # the ω₀ needed, in the text as in the table
 fid_table = markdown_table(
     [Column("$\\zeta$", "", text, width=2),
-     Column("$\\omega_0$, raw", "rad/s", significant(3), width=4),
-     Column("$\\omega_0$, compensated", "rad/s", significant(3), width=6),
-     Column("best delay $\\omega_0\\tau$", "", decimals(2), width=4),
+     Column("$\\omega_0$, raw", "rad/s", in_table, width=4),
+     Column("$\\omega_0$, compensated", "rad/s", in_table, width=6),
+     Column("best delay $\\omega_0\\tau^*$", "", decimals(2), width=4),
      Column("$\\omega_0\\tau_0 = 2\\zeta$", "", decimals(2), width=4)],
     [(f"{z:g}", w, needed_compensated[z], needed_compensated[z] * delays[z], 2 * z)
      for z, w in needed.items()],
@@ -240,19 +241,13 @@ write_json(
         },
         "fidelity_zeta_min": f"{min(needed):g}",
         "fidelity_zeta_max": f"{max(needed):g}",
-        "fidelity_raw_omega0_zeta_max": dev.number(needed[max(needed)], spec=".3g"),
-        "fidelity_compensated_omega0_zeta_min": dev.number(
-            needed_compensated[min(needed)], spec=".3g"
-        ),
-        "fidelity_compensated_omega0_zeta_max": dev.number(
-            needed_compensated[max(needed)], spec=".3g"
-        ),
+        "fidelity_raw_omega0_zeta_max": in_table(needed[max(needed)]),
+        "fidelity_compensated_omega0_zeta_min": in_table(needed_compensated[min(needed)]),
+        "fidelity_compensated_omega0_zeta_max": in_table(needed_compensated[max(needed)]),
         "fidelity_raw_best_zeta": f"{zeta_raw_best:g}",
-        "fidelity_raw_best_omega0": dev.number(needed[zeta_raw_best], spec=".3g"),
+        "fidelity_raw_best_omega0": in_table(needed[zeta_raw_best]),
         "fidelity_compensated_best_zeta": f"{zeta_compensated_best:g}",
-        "fidelity_compensated_best_omega0": dev.number(
-            needed_compensated[zeta_compensated_best], spec=".3g"
-        ),
+        "fidelity_compensated_best_omega0": in_table(needed_compensated[zeta_compensated_best]),
         # to the places of 1/√2 elsewhere in the report, which it equals
         "fidelity_zeta_second_order": fixed(float(zeta_second_exact), 4),
     },

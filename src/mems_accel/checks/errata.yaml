@@ -343,8 +343,8 @@ errata:
   quote: 'k_i = 10, i = 1, 2, 3, 4;$$ $\lambda = 0$'
   prints: '$k_i = 10, \ldots;\ \lambda = 0$'
   correction: >-
-    $c = 0$: the dual axis is damped by the per-spring $c$, and $\lambda$ is not defined for
-    it.
+    $c = 0$: the dual axis is damped by the per-spring $c$, and the source defines no
+    $\lambda$ for it ({{ref:sec.dual-axis-grid}} takes $\lambda = c/m$, from the check).
   check: >-
     Linearised at rest, $\mathcal{F} = \sum_j ½c\,\dot\ell_j^2$ gives the damping
     $[[C]]$ per translation, so those modes decay at $[[decay]]$, not at the $c/(2m)$ that
@@ -361,7 +361,8 @@ errata:
   check: >-
     The eigenvalues of $M^{-1}K$ at rest ($k_j = [[k]]$ N/m, $m = 1$ kg, $h = 1$, $d = 0.3$)
     are $\omega^2 = 0$ and $2k/m$ twice, since each diagonal spring adds
-    $k_j \mathbf{e}_j \mathbf{e}_j^{\mathsf{T}}$; $\sqrt{10} = [[printed_hz]]$ is neither.
+    $k_j \mathbf{e}_j \mathbf{e}_j^{\mathsf{T}}$, $\mathbf{e}_j$ the unit vector along its diagonal;
+    $\sqrt{10} = [[printed_hz]]$ is neither.
   compute: claims_dual_axis:natural_frequencies
 
 - id: initial-rest
@@ -373,9 +374,9 @@ errata:
     For the moving packagings, state which rest: relative to the packaging,
     $\dot q(0) = 0$ (used here), or in the inertial frame, $\dot q(0) = [[inertial_revolving]]$
     for the revolving packaging and $[[inertial_spinning]]$ for the one that also turns.
-    The revolving results differ between the two (§4.3).
+    The revolving results differ between the two ({{ref:sec.revolving-packaging}} of this report).
   check: >-
-    At $t = 0$ the source's packaging moves at $(\dot f, \dot g, \dot\theta)(0) =
+    At $t = 0$ the source's packaging, $g(t) = g_0\sin\gamma t$, moves at $(\dot f, \dot g, \dot\theta)(0) =
     [[velocity_revolving]]$ when it revolves and $[[velocity_spinning]]$ when it also turns,
     not zero, so the two readings start the proof mass with different velocities.
   compute: claims_dual_axis:initial_rest
