@@ -103,7 +103,7 @@ def committed_tiny(tiny_build, tmp_path):
 
 
 @pytest.mark.slow
-def test_a_failing_step_or_report_deletes_no_committed_file(committed_tiny, tmp_path):
+def test_a_failing_step_or_report_deletes_no_committed_file(committed_tiny, tiny_build, tmp_path):
     root = committed_tiny
     # The report fails on a result that lacks a number it prints (the report alone reruns).
     numbers = root / "results" / "realistic" / "numbers.json"
@@ -117,10 +117,21 @@ def test_a_failing_step_or_report_deletes_no_committed_file(committed_tiny, tmp_
     proc = workflow(root, config=[TINY, strict])
     assert proc.returncode != 0 and "energy drift" in proc.stdout + proc.stderr
     assert changed_tracked(root) == ""
-    # The failure is not forgotten: the next build runs the step again (its outputs are kept,
-    # marked incomplete), and fails again while the cause stands.
+    # The failure is not forgotten: Snakemake removed the step's staged outputs, which `all`
+    # asks for, so the next build runs the step again, and fails again while the cause stands.
     rerun = workflow(root, "--dry-run", config=[TINY, strict])
     assert "dual_axis_simulation" in scheduled(rerun), rerun.stdout[-3000:]
+    figure = root / "figures" / "dual_axis_stationary.png"  # one of the step's figures
+    published = figure.stat().st_mtime_ns
+    proc = workflow(root, config=[TINY, strict])
+    assert proc.returncode != 0 and "energy drift" in proc.stdout + proc.stderr
+    assert figure.stat().st_mtime_ns == published and changed_tracked(root) == ""
+    # Only with the causes gone does the build succeed, and publish the step's figures again.
+    shutil.copy2(tiny_build.root / numbers.relative_to(root), numbers)
+    proc = workflow(root)
+    assert proc.returncode == 0, proc.stderr[-3000:]
+    assert {"dual_axis_simulation", "publish_figure"} <= scheduled(proc)
+    assert figure.stat().st_mtime_ns > published and changed_tracked(root) == ""
 
 
 @pytest.mark.slow

@@ -8,7 +8,8 @@ The source ``paper/report.md`` is Markdown with placeholders that the pipeline f
                           as one equation over aligned lines;
 ``{{num:NOTEBOOK.KEY}}``  a number or short text from ``results/NOTEBOOK/numbers.json``;
 ``{{tab:NOTEBOOK.KEY}}``  alone on a line: a Markdown table from ``results/NOTEBOOK/tables.json``,
-                          followed by its caption line ``: Caption. {#tbl-ID}``;
+                          followed by its caption line ``: Caption. {#tbl-ID}``; its cells may
+                          hold ``{{ref:…}}`` placeholders, and no others;
 ``{{ref:NOTEBOOK.KEY}}``  a link to that equation, "(n)";
 ``{{ref:fig.ID}}``, ``{{ref:tab.ID}}``, ``{{ref:sec.ID}}``  a link to the figure ``#fig-ID``,
                           the table ``#tbl-ID`` or the heading ``{#sec-ID}``, with its number;
