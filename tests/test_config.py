@@ -296,6 +296,19 @@ def test_a_later_layer_may_change_a_device_but_a_new_name_needs_a_whole_device(t
     assert cfg["device"]["Q"] == 4  # the source report's toy: a key at a time
 
 
+def test_a_device_named_in_one_file_may_take_its_quantities_from_a_later_one(tmp_path):
+    """The README: a device of its own name gives all of its quantities "in the file that
+    names it (or a later one)"."""
+    name, rest = tmp_path / "name.yaml", tmp_path / "rest.yaml"
+    lines = MY_PART.splitlines()
+    name.write_text("\n".join(lines[:2]) + "\n")  # device: and its name alone
+    rest.write_text("\n".join([lines[0], *lines[2:]]) + "\n")
+    cfg = config.load_layers([ROOT / paths.CONFIG, name, rest], {}, SCHEMA)
+    whole = tmp_path / "whole.yaml"
+    whole.write_text(MY_PART)
+    assert cfg["device"] == config.read_yaml(whole)["device"]  # the part, not the toy's k, zeta
+
+
 def test_naming_a_device_again_keeps_the_device_it_names(tmp_path):
     mine, later = tmp_path / "mine.yaml", tmp_path / "later.yaml"
     mine.write_text(MY_PART)
