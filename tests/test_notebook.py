@@ -2,6 +2,7 @@
 
 import base64
 import json
+import os
 import shutil
 import sys
 from pathlib import Path
@@ -319,6 +320,10 @@ def test_a_folder_named_by_hand_must_hold_its_own_build_record(tmp_path, monkeyp
     (built / "typo").mkdir()
     monkeypatch.chdir(ROOT / "notebooks")  # where JupyterLab starts its kernels
     assert notebook.defaults("frequency_response", folder=built)[0]["device"]["name"] == "recorded"
+    # A relative path is taken from the working directory, and the inputs are that build's.
+    params, inputs, _ = notebook.defaults("dual_axis_simulation", folder=os.path.relpath(built))
+    assert params["device"]["name"] == "recorded"
+    assert inputs and all(Path(p).is_relative_to(built / "results") for p in inputs.values())
     for wrong in (built / "typo", "built"):
         with pytest.raises(FileNotFoundError, match=r"`folder` .* holds no build record"):
             notebook.defaults("frequency_response", folder=wrong)

@@ -109,8 +109,11 @@ def test_a_hand_run_for_a_build_folder_gets_the_configuration_it_was_built_with(
     dry = workflow(tiny_build.root, "--dry-run", "--config", "single_axis={k: [3.0]}")
     assert dry.returncode == 0, dry.stderr
     assert json.loads((tiny_build.root / notebook.RECORD).read_text())["config"] == tiny
-    params, inputs, _ = notebook.defaults("single_axis_sinusoidal", folder=tiny_build.root)
+    params, _, _ = notebook.defaults("single_axis_sinusoidal", folder=tiny_build.root)
     assert params["single_axis"]["k"] == tiny["single_axis"]["k"] != [3.0]
+    _, inputs, _ = notebook.defaults("dual_axis_simulation", folder=tiny_build.root)
+    assert inputs and all(Path(p).is_file() for p in inputs.values())  # the build's own results
+    assert all(Path(p).is_relative_to(tiny_build.root / "results") for p in inputs.values())
     assert params["single_axis"]["n_t"] == tiny["single_axis"]["n_t"]
     params, _, _ = notebook.defaults("frequency_response", folder=device_build.root)
     assert params["device"]["name"] == DEVICE["device"]["name"]
