@@ -9,6 +9,7 @@ argument added without an entry fails `test_every_argument_of_a_function_is_in_i
 import dataclasses
 import inspect
 import math
+import re
 from dataclasses import dataclass, field
 
 import numpy as np
@@ -496,15 +497,22 @@ def test_valid_numbers_pass_unchanged():
 
 # --- the parameterisation ----------------------------------------------------------------
 
-DYNAMICS = {"omega0", "lam", "zeta", "Q", "c"}
+# Each argument of the dynamics, and the symbol its docstring's parameterisation names it by.
+DYNAMICS = {"omega0": "ω₀", "lam": "λ", "zeta": "ζ", "Q": "Q", "c": "c"}
 
 
 @pytest.mark.parametrize("name", sorted(TABLE))
 def test_a_function_of_the_dynamics_states_its_parameterisation(name):
+    """The README: each docstring says which of ω₀, λ, ζ (or Q, c) its function takes."""
     function = public_callables()[name]
-    if DYNAMICS.isdisjoint(inspect.signature(function).parameters):
+    taken = DYNAMICS.keys() & inspect.signature(function).parameters
+    if not taken:
         return
-    assert "Parameterisation:" in inspect.getdoc(function), name
+    doc = inspect.getdoc(function)
+    assert "Parameterisation:" in doc, name
+    stated = doc[doc.index("Parameterisation:") :].split("\n\n")[0]
+    named = [arg for arg in taken if re.search(rf"(?<!\w){DYNAMICS[arg]}(?!\w)", stated)]
+    assert sorted(named) == sorted(taken), (name, stated)
 
 
 def test_the_generated_code_is_loaded_from_a_path_and_a_flag_only(tmp_path):
