@@ -188,6 +188,18 @@ def test_log_slope_against_finite_difference(zeta):
                                                            rel=1e-6)  # fmt: skip
 
 
+def test_just_past_the_optimum_the_range_falls_faster_than_one_over_lambda():
+    """From 1.001 ζ_opt to 2 ζ_opt (E = 0.05) the range falls with a mean logarithmic slope
+    steeper than the −1 of heavy damping, by the independent scan as by the closed form."""
+    E = 0.05
+    zeta = linearity.optimal_damping_ratio(E).zeta * np.array([1.001, 2.0])
+    scanned = [linearity_analysis.gamma_max_scan(1.0, z, E)[0] for z in zeta]
+    exact = linearity.gamma_max_exact(1.0, zeta, E)
+    slope = np.diff(np.log(scanned))[0] / np.diff(np.log(zeta))[0]
+    assert slope < -2  # the report prints it to two decimals
+    assert slope == pytest.approx(np.diff(np.log(exact))[0] / np.diff(np.log(zeta))[0], rel=1e-6)
+
+
 def test_damping_findings_contradict_source():
     f = linearity_analysis.damping_findings(0.05)
     assert f["increases_below_zeta_opt"] and f["decreases_above_zeta_opt"]
