@@ -196,7 +196,7 @@ def test_just_past_the_optimum_the_range_falls_faster_than_one_over_lambda():
     scanned = [linearity_analysis.gamma_max_scan(1.0, z, E)[0] for z in zeta]
     exact = linearity.gamma_max_exact(1.0, zeta, E)
     slope = np.diff(np.log(scanned))[0] / np.diff(np.log(zeta))[0]
-    assert slope < -2  # the report prints it to two decimals
+    assert slope < -2  # steeper than the −1 of heavy damping, by far
     assert slope == pytest.approx(np.diff(np.log(exact))[0] / np.diff(np.log(zeta))[0], rel=1e-6)
 
 
