@@ -229,11 +229,12 @@ cliff = {f: linearity.gamma_max_exact(1.0, f * o_mid.zeta, o_mid.E) for f in (0.
 past = (1.001, 2.0)
 span = np.log(past[1] / past[0])
 slope_past = np.log(linearity.gamma_max_exact(1.0, past[1] * o_mid.zeta, o_mid.E) / cliff[1.001])
+slope_past /= span
 ln_zeta = np.log(o_mid.zeta) + np.linspace(*np.log(past), 4001)
-slope_mean = np.trapezoid(linearity.log_slope_damping(np.exp(ln_zeta), o_mid.E), ln_zeta)
+slope_mean = np.trapezoid(linearity.log_slope_damping(np.exp(ln_zeta), o_mid.E), ln_zeta) / span
 require(
-    abs(slope_past - slope_mean) / span < 1e-6,
-    f"mean slope past ζ_opt: {slope_past / span} from the ranges, {slope_mean / span} averaged",
+    abs(slope_past - slope_mean) < 1e-6,
+    f"mean slope past ζ_opt: {slope_past} from the ranges, {slope_mean} averaged",
 )
 tangency = float(np.sqrt(1 - 2 * o_mid.zeta**2))
 nominal, worst = linearity_analysis.tolerant_damping(o_mid.E, SPREAD)
@@ -331,7 +332,7 @@ write_json(
         "tangency_mid": fixed(tangency, 3),
         "cliff_below_mid": fixed(cliff[0.999], 3),
         "cliff_above_mid": fixed(cliff[1.001], 3),
-        "slope_past_opt": fixed(slope_past / span, 2),
+        "slope_past_opt": fixed(slope_past, 2),
         "spread_percent": f"{100 * SPREAD:g} %",
         "tolerant_zeta_mid": fixed(nominal, 3),
         "tolerant_range_mid": fixed(worst, 3),
