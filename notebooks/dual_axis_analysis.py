@@ -138,13 +138,14 @@ numbers.update(
 # %% [markdown]
 # ## What a readout fixed to the packaging measures
 # $q_1, q_2$ are in the inertial axes.  A sensor fixed to the packaging reads the same
-# displacement in its own axes, $R^\mathsf{T}(\theta)\,q$: for the revolving-and-turning cases
-# that reading turns with $\theta$.  An accelerometer measures the specific force in its own
-# axes; the acceleration in the inertial axes needs the orientation as well.  The inertial
-# displacement itself differs from the revolving case's only through nonlinear terms: no
-# linear stiffness holds the mass's orientation, so it turns relative to the packaging, and
-# turned alone ($F = 0$, the mass at rest) the packaging twists the springs but displaces the
-# mass not at all with equal springs, and with unequal ones only at second order in the twist.
+# displacement in its own axes, $\tilde q$, that is $q$ turned back by $\theta$: for the
+# revolving-and-turning cases that reading turns with $\theta$.  The model's reading is thus
+# in the packaging's axes; the acceleration in the inertial axes needs the orientation as
+# well.  The inertial displacement itself differs from the revolving case's only through
+# nonlinear terms: the springs hold the mass's orientation only at cubic order, so it turns
+# relative to the packaging, and turned alone ($F = 0$, the mass at rest) the packaging twists
+# the springs but displaces the mass not at all with equal springs, and with unequal ones only
+# at second order in the twist.
 
 # %%
 spinning = cfg["revolving_spinning"]
@@ -175,7 +176,7 @@ for row, g in enumerate((slow, fast)):
             read[col, :end],
             color=plotting.CASE_COLORS[col],
             lw=1.1,
-            label=r"packaging $R^\mathsf{T}(\theta)q$",
+            label=r"packaging axes $\tilde q$",
         )
         ax.set_ylabel(rf"component {label} [m]")
         ax.set_title(rf"$\gamma = {g:g}$ rad/s", fontsize=8)

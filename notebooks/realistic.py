@@ -4,8 +4,9 @@
 # The single-axis results with the resonance of a real sensing element, taken from a public
 # data sheet, and an assumed proof mass.  The data sheet's "3 dB" frequency at half the
 # resonance is a point where the gain has *risen* by 3 dB, so it fixes the damping: light.
-# With that damping: the stiffness, the displacement per $g$, the linear bands $\pm E$, the
-# +3 dB band, and the thermomechanical noise floor over each band.
+# With that damping: the stiffness, the displacement per $g_\mathrm{n}$ (standard gravity),
+# the linear bands $\pm E$, the +3 dB band, and the thermomechanical noise floor over each
+# band.
 
 # %% tags=["parameters"]
 # Defaults for working by hand; under the workflow an injected cell takes this one's place.
@@ -179,8 +180,8 @@ style.savefig(fig, outputs["realistic_linear_range"])
 
 # %% [markdown]
 # ## The device the report is built for
-# Its static deflection per $g$, its 2 % settling time after a step in acceleration and its
-# thermomechanical noise floor, in physical units; the data sheet's device above stays a
+# Its static deflection per $g_\mathrm{n}$, its 2 % settling time after a step in acceleration
+# and its thermomechanical noise floor, in physical units; the data sheet's device above stays a
 # reference.  For the source report's toy the report keeps its own words.
 
 # %%
@@ -241,6 +242,7 @@ write_json(
         "m_ug": f"{cfg['m'] * 1e9:g}",
         "k": f"${sci(k, 3)}$",
         "omega0": f"${sci(omega0, 3)}$",
+        "g_n": f"{cfg['g']:g}",
         "per_g_pm": fixed(per_g * 1e12, 1),
         "E_small": f"{cfg['E'][0]:g}",
         "E_small_percent": f"{100 * cfg['E'][0]:g} %",

@@ -32,7 +32,6 @@ def draw_single_axis(ax, h=1.0, f=0.0, q1=0.15):
     ax.annotate(r"$m$", (mass_x, 0.09), ha="center", fontsize=9)
     ax.annotate(r"$k$", (0.5 * (wall + mass_x), 0.1), ha="center", fontsize=9, color="C0")
     ax.annotate(r"$c$", (mass_x - 0.23, -0.3), ha="center", fontsize=9, color="C3")
-    ax.annotate(r"$M$", (wall + 0.06, 0.2), fontsize=9, color="0.3")
     ax.annotate(
         "",
         (f + 0.75 * h, -0.62),
