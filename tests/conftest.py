@@ -236,6 +236,17 @@ def offline(cmd, env):
     return cmd, env, "loopback proxy only (no unprivileged network namespace here)"
 
 
+def without_graphviz(env, folder):
+    """`env` with a ``dot`` of `folder` first on its PATH, which fails as a missing command does
+    (exit 127) and appends each call to ``folder/calls``: a process that runs Graphviz fails
+    and leaves the record, whether or not the system has Graphviz."""
+    folder.mkdir(parents=True, exist_ok=True)
+    dot = folder / "dot"
+    dot.write_text(f'#!/bin/sh\necho "dot $*" >> "{folder / "calls"}"\nexit 127\n')
+    dot.chmod(0o755)
+    return {**env, "PATH": f"{folder}{os.pathsep}{env.get('PATH', os.defpath)}"}
+
+
 def quick_sweep_spec(**changes):
     """The sweep's settings, small enough for a quick solve, with `changes`."""
     spec = {"E": 0.05, "rtol": 1e-6, "atol": 1e-9, "n_t": 201, "settle_periods": 1.0,
@@ -266,6 +277,7 @@ class Build:
     seconds: float
     checkout_before: dict = None  # checkout_state() before and after the build
     checkout_after: dict = None
+    env: dict = None  # where not the default, manifest.env_for(root)
 
     @property
     def output(self):
@@ -302,9 +314,11 @@ def _tiny(base):
     folder.mkdir()
     before = checkout_state()
     start = time.monotonic()
-    # Warm, whatever the caller's switch: tests/test_warm.py compares a cold job with it.
-    proc = workflow(folder, env=manifest.env_for(folder, **{warm.VARIABLE: ""}))
-    return Build(folder, proc, "none", time.monotonic() - start, before, checkout_state())
+    # Warm, whatever the caller's switch: tests/test_warm.py compares a cold job with it.  And
+    # without Graphviz, as the README says the workflow's graph is drawn.
+    env = without_graphviz(manifest.env_for(folder, **{warm.VARIABLE: ""}), base / "no-graphviz")
+    proc = workflow(folder, env=env)
+    return Build(folder, proc, "none", time.monotonic() - start, before, checkout_state(), env)
 
 
 def _device(base):

@@ -190,14 +190,21 @@ def test_a_deleted_intermediate_result_is_left_to_an_explicit_target(committed_t
 
 @pytest.mark.slow
 def test_bad_config_fails_before_any_job_and_touches_nothing(tiny_build, tmp_path):
+    """A bad value in a file, and one set on the command line as the README shows it."""
     bad = tmp_path / "bad.yaml"
     bad.write_text(yaml.safe_dump({"single_axis": {"m": -1.0}}))
     before = snapshot(tiny_build.root)
-    proc = workflow(tiny_build.root, config=[TINY, bad])
-    out = proc.stdout + proc.stderr
-    assert proc.returncode != 0
-    assert f"`single_axis.m` ({bad}, line 2): must be > 0, got -1.0" in out, out
-    assert "Job stats" not in out and not re.search(r"^\s*(local)?rule \w+:", out, re.M), out
+    runs = {
+        f"({bad}, line 2)": workflow(tiny_build.root, config=[TINY, bad]),
+        "(the command line (--config))": workflow(
+            tiny_build.root, "--config", "single_axis={m: -1.0}"
+        ),
+    }
+    for where, proc in runs.items():
+        out = proc.stdout + proc.stderr
+        assert proc.returncode != 0
+        assert f"`single_axis.m` {where}: must be > 0, got -1.0" in out, out
+        assert "Job stats" not in out and not re.search(r"^\s*(local)?rule \w+:", out, re.M), out
     assert snapshot(tiny_build.root) == before
 
 

@@ -6,15 +6,17 @@ fixture; the real configuration is built once, by ``full_build`` (test_figures.p
 
 import hashlib
 import json
+import os
 import re
 import shutil
+import subprocess
 from pathlib import Path
 
 import pytest
 
 import edit_each
 import edit_keys
-from conftest import DEVICE, ROOT, TINY, scheduled, workflow
+from conftest import DEVICE, ROOT, TINY, scheduled, without_graphviz, workflow
 from mems_accel.pipeline import config, deps, manifest, notebook, paths, steps
 from mems_accel.pipeline.steps import STEPS
 
@@ -50,21 +52,46 @@ def test_the_workflow_profile_counts_snakemakes_job_rate_over_ten_seconds():
 def job_graph(tmp_path_factory):
     # In a folder of its own: Snakemake logs even a --dag, and the checkout must stay as it is
     # while the shared builds run.
-    return workflow(tmp_path_factory.mktemp("dag"), "--dag")
+    folder = tmp_path_factory.mktemp("dag")
+    env = without_graphviz(manifest.env_for(folder), folder / "no-graphviz")
+    return workflow(folder, "--dag", env=env), folder / "no-graphviz" / "calls"
 
 
 @pytest.mark.slow
-def test_dag_is_rendered_without_graphviz(job_graph):
-    assert job_graph.returncode == 0 and "digraph" in job_graph.stdout
+def test_the_job_graph_is_printed_without_graphviz(job_graph):
+    proc, graphviz_calls = job_graph
+    assert proc.returncode == 0 and "digraph" in proc.stdout, proc.stderr[-3000:]
+    assert not graphviz_calls.exists()
+
+
+@pytest.mark.slow
+def test_the_tiny_build_draws_the_workflow_graph_without_graphviz(tiny_build):
+    """The README: the report draws the graph without Graphviz.  The tiny build ran with a
+    ``dot`` first on its PATH that fails and records each call."""
+    shim = tiny_build.root.parent / "no-graphviz"
+    assert shutil.which("dot", path=tiny_build.env["PATH"]) == str(shim / "dot")
+    assert not (shim / "calls").exists()
+    figure = tiny_build.root / "figures" / "workflow_graph.png"
+    assert figure.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
+
+
+def test_the_stand_in_for_graphviz_fails_and_records_each_call(tmp_path):
+    """What the two tests above lean on: a run of ``dot`` through that PATH fails, as a missing
+    command does, and is recorded."""
+    env = without_graphviz({"PATH": os.defpath}, tmp_path / "no-graphviz")
+    proc = subprocess.run(["sh", "-c", "dot -Tpng"], env=env, capture_output=True)
+    assert proc.returncode == 127
+    assert (tmp_path / "no-graphviz" / "calls").read_text() == "dot -Tpng\n"
 
 
 @pytest.mark.slow
 def test_a_step_with_more_readers_in_snakemakes_own_job_graph_starts_first(job_graph):
     """The registry's count of a step's readers is that of Snakemake's job graph (leaving out
     the report and the copies, which read every step)."""
-    labels, edges = re.findall(r'^\s*(\d+)\[label = "([^"\\]+)', job_graph.stdout, re.M), []
+    dot = job_graph[0].stdout
+    labels, edges = re.findall(r'^\s*(\d+)\[label = "([^"\\]+)', dot, re.M), []
     rule = {int(i): name for i, name in labels}
-    edges = [(int(a), int(b)) for a, b in re.findall(r"^\s*(\d+) -> (\d+)", job_graph.stdout, re.M)]
+    edges = [(int(a), int(b)) for a, b in re.findall(r"^\s*(\d+) -> (\d+)", dot, re.M)]
     config, _ = edit_keys.tiny_config()  # the graph's configuration
     for name in STEPS:
         (job,) = [i for i, r in rule.items() if r == name]
