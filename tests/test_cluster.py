@@ -1,6 +1,7 @@
 """The sweep through Snakemake's generic cluster executor, with a local submit command."""
 
 import os
+import shutil
 import subprocess
 import time
 from pathlib import Path
@@ -15,21 +16,30 @@ NOT_PASSED_ON = f"no fork server ({warm.VARIABLE} is not set)"
 
 @pytest.mark.slow
 def test_sweep_points_run_through_the_cluster_executor_one_submission_each(tiny_build, tmp_path):
-    """With the profile as the README gives it, into a build folder of its own (--directory)."""
+    """With the profile as the README gives it, into a build folder of its own (--directory).
+    The rule graph and a copy into `figures/` run beside the points, and stay local."""
     build = sweep_folder(tiny_build, tmp_path / "build")
     targets = sorted(
         p.relative_to(tiny_build.root).as_posix()
         for p in (tiny_build.root / "results/sweep/points").glob("*.json")
     )
     assert len(targets) >= 2  # otherwise a grouping of points would not show
+    figure = Path("figures", "single_axis_schematic.png")
+    (build / paths.staged(figure)).parent.mkdir(parents=True)
+    shutil.copy2(tiny_build.root / paths.staged(figure), build / paths.staged(figure))
+    local = [figure.as_posix(), "results/workflow/rulegraph.dot"]
     # As a user types it in the checkout: the profile by its relative path, the build elsewhere.
     profile = "profiles/cluster-local"
-    proc = workflow(build, "--profile", profile, *targets, timeout=300, cwd=ROOT)
+    proc = workflow(build, "--profile", profile, *targets, *local, timeout=300, cwd=ROOT)
     assert proc.returncode == 0, proc.stdout[-3000:] + proc.stderr[-3000:]
+    assert job_counts(proc) == {"sweep_point": len(targets), "publish_figure": 1, "rulegraph": 1}
     submissions = (build / "logs" / "cluster" / "submissions.log").read_text().splitlines()
-    # Ungrouped (rules/sweep.smk): one scheduler job per point, each running that point.
+    # Ungrouped (rules/sweep.smk): one scheduler job per point, each running that point; the
+    # rule graph and the copy ran here.
     assert len(submissions) == len(targets)
     assert all("sweep_point" in line for line in submissions)
+    assert (build / figure).read_bytes() == (tiny_build.root / figure).read_bytes()
+    assert "digraph" in (build / local[1]).read_text()
     for target in targets:  # the same bytes as the local run, whose jobs started warm
         assert (build / target).read_bytes() == (tiny_build.root / target).read_bytes()
         log = Path("logs", "sweep", f"{Path(target).stem}.log")  # rules/sweep.smk
