@@ -399,6 +399,17 @@ def test_with_warm_starts_off_a_step_writes_the_bytes_it_writes_warm(tiny_build,
     assert step.figures()
     for target in targets:
         assert (build / target).read_bytes() == (tiny_build.root / target).read_bytes(), target
+    # The README: a warm job's benchmark counts only its own small process, not its fork.
+    bench = Path("benchmarks", f"{step.name}.tsv")  # rules/notebooks.smk
+    cold, forked = (_benchmark(root / bench) for root in (build, tiny_build.root))
+    assert forked["cpu_time"] < cold["cpu_time"] / 10, (cold, forked)
+    assert forked["max_rss"] < cold["max_rss"] / 3, (cold, forked)
+
+
+def _benchmark(path):
+    """The columns of a one-run Snakemake benchmark file, as numbers."""
+    header, row = path.read_text().splitlines()
+    return {k: float(v) for k, v in zip(header.split("\t"), row.split("\t")) if k != "h:m:s"}
 
 
 @pytest.mark.slow
