@@ -33,6 +33,8 @@ def test_sweep_points_run_through_the_cluster_executor_one_submission_each(tiny_
     proc = workflow(build, "--profile", profile, *targets, *local, timeout=300, cwd=ROOT)
     assert proc.returncode == 0, proc.stdout[-3000:] + proc.stderr[-3000:]
     assert job_counts(proc) == {"sweep_point": len(targets), "publish_figure": 1, "rulegraph": 1}
+    # Of the jobs that start through the fork server, only the rule graph's runs here.
+    assert f"every job {warm.COLD}: this build runs 1 job here" in proc.stderr, proc.stderr[-3000:]
     submissions = (build / "logs" / "cluster" / "submissions.log").read_text().splitlines()
     # Ungrouped (rules/sweep.smk): one scheduler job per point, each running that point; the
     # rule graph and the copy ran here.
