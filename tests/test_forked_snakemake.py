@@ -8,7 +8,11 @@ the file's content would schedule the first key's readers for every key.)
 """
 
 import json
+import os
+import subprocess
+import sys
 import textwrap
+from pathlib import Path
 
 import pytest
 
@@ -61,6 +65,40 @@ def test_a_forked_run_has_the_folder_environment_and_exit_code_it_is_given(tmp_p
     # A dry run's table on standard output, a job's error on standard error, as a fresh
     # process has them.
     assert "Job stats:" in dry.stdout and "Job stats:" not in dry.stderr
+
+
+# The probe's run in a process of its own, with the session's switch set as given.
+SWITCHED = textwrap.dedent(
+    """
+    import json, os, sys
+    from pathlib import Path
+    import conftest
+    folder = Path(sys.argv[1])
+    args = ["-s", sys.argv[2], "--cores", "1", "seen.json"]
+    proc = conftest.run_snakemake(args, folder, conftest.manifest.env_for(folder))
+    assert proc.returncode == 0, proc.stderr[-3000:]
+    ancestors = json.loads((folder / "seen.json").read_text())["ancestors"]
+    print(json.dumps({"fresh": bool(conftest.FRESH), "fork_server": bool(conftest._FORK_SERVER),
+                      "under_caller": os.getpid() in ancestors}))
+    """
+)
+
+
+@pytest.mark.slow
+def test_with_warm_starts_off_for_the_session_a_run_is_a_fresh_process(tmp_path):
+    """The README: with MEMS_ACCEL_WARM=off set for the session every run of the tests' own
+    Snakemake is a fresh process under the test's, and no fork server starts."""
+    snakefile = tmp_path / "Snakefile"
+    snakefile.write_text(PROBE)
+    folder = tmp_path / "work"
+    folder.mkdir()
+    env = {**manifest.env_for(folder), warm.VARIABLE: warm.OFF}
+    env["PYTHONPATH"] = os.pathsep.join([str(Path(__file__).parent), env.get("PYTHONPATH", "")])
+    cmd = [sys.executable, "-c", SWITCHED, str(folder), str(snakefile)]
+    proc = subprocess.run(cmd, env=env, capture_output=True, text=True, timeout=300)
+    assert proc.returncode == 0, proc.stderr[-3000:]
+    said = json.loads(proc.stdout.splitlines()[-1])
+    assert said == {"fresh": True, "fork_server": False, "under_caller": True}
 
 
 @pytest.mark.slow
