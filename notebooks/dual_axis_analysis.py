@@ -23,7 +23,7 @@ from mems_accel import device, dual_axis, dual_axis_analysis
 from mems_accel.figures import plotting, style
 from mems_accel.pipeline.device_spec import Device
 from mems_accel.pipeline.results import fixed, plain, sci, write_json
-from mems_accel.require import require
+from mems_accel.require import at_most, require
 
 dual_axis.load_generated(inputs["numeric"], required=in_workflow)  # the derivation step's code
 
@@ -259,9 +259,11 @@ departure = np.array(
 small = amplitudes <= nonlinearity["fit_max"]
 exponent, prefactor = dual_axis_analysis.power_law(amplitudes[small], departure[small])
 print(f"departure ≈ {prefactor:.3g} a^{exponent:.4f}")
-require(
-    abs(exponent - 2) <= nonlinearity["exponent_tolerance"],
-    f"path departure grows as a^{exponent:.4f}, not a^2",
+at_most(
+    abs(exponent - 2),
+    "dual_axis.nonlinearity.exponent_tolerance",
+    nonlinearity["exponent_tolerance"],
+    f"the path departure grows as a^{exponent:.4f}, not a^2: |exponent − 2|",
 )
 stationary = cfg["stationary"]
 released = [float(np.hypot(*q0[:2])) for q0 in stationary["q0"]]
@@ -355,8 +357,11 @@ print(
     f"linear vs nonlinear: {agreement:.2e}; linear vs closed form: "
     f"{np.max(np.abs(linear - closed)):.2e}"
 )
-require(
-    agreement <= cross_axis["agreement_target"], f"linear and nonlinear differ by {agreement:.2e}"
+at_most(
+    agreement,
+    "dual_axis.cross_axis.agreement_target",
+    cross_axis["agreement_target"],
+    "the linear and nonlinear cross-axis responses differ by",
 )
 require(
     np.allclose(linear, closed, rtol=1e-9, atol=1e-12),

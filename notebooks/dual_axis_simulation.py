@@ -22,7 +22,7 @@ from mems_accel import dual_axis, dual_axis_analysis
 from mems_accel.figures import plotting, style
 from mems_accel.pipeline.device_spec import Device
 from mems_accel.pipeline.results import fixed, sci, write_csv, write_json
-from mems_accel.require import require
+from mems_accel.require import at_most, require
 
 dual_axis.load_generated(inputs["numeric"], required=in_workflow)  # the derivation step's code
 
@@ -41,9 +41,10 @@ def times(t_end):
     return np.linspace(0.0, t_end * T, cfg["n_t"])
 
 
-def run(motion, t_end, gamma=1.0, q0=(0, 0, 0), halved=False, **kwargs):
-    """A run with windows, frequencies and positions in the device's units."""
-    tols = {"rtol": tol["rtol"] / 2, "atol": [a / 2 for a in tol["atol"]]} if halved else tol
+def run(motion, t_end, gamma=1.0, q0=(0, 0, 0), tighter=1, **kwargs):
+    """A run with windows, frequencies and positions in the device's units, both tolerances
+    divided by `tighter`."""
+    tols = {"rtol": tol["rtol"] / tighter, "atol": [a / tighter for a in tol["atol"]]}
     return dual_axis.simulate(
         motion,
         times(t_end),
@@ -65,7 +66,7 @@ def tolerance_change(motion, t_end, **kwargs):
     """Largest change of (q₁/h, q₂/h, q₃), and of their speeds in units of (h/T, h/T, 1/T),
     when both tolerances are halved."""
     a = run(motion, t_end, **kwargs)
-    b = run(motion, t_end, **kwargs, halved=True)
+    b = run(motion, t_end, **kwargs, tighter=2)
     return float(
         max(np.max(np.abs(a.q - b.q) / unit_q), np.max(np.abs(a.qdot - b.qdot) / unit_q) * T)
     )
@@ -76,10 +77,21 @@ def tolerance_change(motion, t_end, **kwargs):
 
 # %%
 stationary_cfg = cfg["stationary"]
-released = [run("stationary", stationary_cfg["t_end"], q0=q0) for q0 in stationary_cfg["q0"]]
-drift = max(float(np.max(np.abs(e - e[0])) / e[0]) for e in map(dual_axis.energy, released))
-print(f"largest relative energy drift: {drift:.2e}")
-require(drift <= cfg["energy_drift_target"], f"energy drift {drift:.2e}")
+released, drift, tighter = dual_axis_analysis.conserving_releases(
+    lambda factor: [
+        run("stationary", stationary_cfg["t_end"], q0=q0, tighter=factor)
+        for q0 in stationary_cfg["q0"]
+    ],
+    cfg["energy_drift_target"],
+)
+release_rtol = tol["rtol"] / tighter
+print(f"largest relative energy drift: {drift:.2e} at rtol {release_rtol:.0e}")
+at_most(
+    drift,
+    "dual_axis.energy_drift_target",
+    cfg["energy_drift_target"],
+    f"the released mass's energy drifts, even at rtol {release_rtol:.0e}, by",
+)
 
 fig, ax = style.figure(figsize=(4.4, 4.8))
 for color, r in zip(plotting.CASE_COLORS * 2, released):
@@ -159,9 +171,11 @@ changes = {
     "revolving_spinning": tolerance_change("revolving_spinning", spinning_cfg["t_end"], gamma=slow),
 }
 print("change when the tolerances are halved:", changes)
-require(
-    max(changes.values()) <= cfg["tolerance_target"],
-    f"results change when the tolerances are halved: {changes}",
+at_most(
+    max(changes.values()),
+    "dual_axis.tolerance_target",
+    cfg["tolerance_target"],
+    f"halving the tolerances changes the {max(changes, key=changes.get)} run by",
 )
 
 # %% [markdown]
@@ -218,6 +232,7 @@ write_json(
         "source_grid": dev.source,  # the source report's toy, or a device of its own
         "energy_drift": f"${sci(drift)}$",
         "energy_drift_target": f"${sci(cfg['energy_drift_target'], 1)}$",
+        "energy_drift_rtol": f"${sci(release_rtol, 1)}$",
         "tolerance_change": f"${sci(max(changes.values()))}$",
         "tolerance_target": f"${sci(cfg['tolerance_target'], 1)}$",
         "rtol": f"${sci(cfg['rtol'], 1)}$",

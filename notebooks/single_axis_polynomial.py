@@ -24,7 +24,7 @@ from mems_accel.figures import plotting, style
 from mems_accel.pipeline.device_spec import Device
 from mems_accel.pipeline.results import fixed, sci, write_json
 from mems_accel.pipeline.tables import Column, decimals, markdown_table, significant, text
-from mems_accel.require import require
+from mems_accel.require import at_most
 
 cfg = params["single_axis"]
 dev = Device.from_config(params["device"])
@@ -88,9 +88,11 @@ errors = [  # relative to h
 ]
 max_error = max(errors)
 print(f"largest |solve_ivp - Duhamel| over {len(errors)} cases: {max_error:.2e}")
-require(
-    max_error <= cfg["error_target"],
-    f"numerical and Duhamel solutions differ by {max_error:.2e}",
+at_most(
+    max_error,
+    "single_axis.error_target",
+    cfg["error_target"],
+    "the numerical and Duhamel solutions differ by",
 )
 
 # %% [markdown]

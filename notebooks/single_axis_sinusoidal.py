@@ -23,7 +23,7 @@ from mems_accel import forcing, single_axis
 from mems_accel.figures import plotting, style
 from mems_accel.pipeline.device_spec import Device
 from mems_accel.pipeline.results import plain, sci, write_csv, write_json
-from mems_accel.require import require
+from mems_accel.require import at_most
 
 cfg = params["single_axis"]
 dev = Device.from_config(params["device"])
@@ -72,9 +72,11 @@ for (omega0, lam, case, gamma), (qn, qdn) in zip(cases, numerical):
     )
 max_error = max(max(r["error_q"], r["error_qdot"]) for r in rows)
 print(f"{len(rows)} cases, largest |analytic - numerical| = {max_error:.2e}")
-require(
-    max_error <= cfg["error_target"],
-    f"analytic and numerical solutions differ by {max_error:.2e}",
+at_most(
+    max_error,
+    "single_axis.error_target",
+    cfg["error_target"],
+    "the analytic and numerical solutions differ by",
 )
 
 write_csv(outputs["errors"], rows)

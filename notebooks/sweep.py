@@ -35,7 +35,7 @@ from mems_accel.pipeline.tables import (
     significant,
     text,
 )
-from mems_accel.require import require
+from mems_accel.require import at_most, require
 
 cfg = params["sweep"]
 h = params["device"]["h"]  # the packaging width [m]
@@ -119,9 +119,11 @@ for point in points:
     )
 # The linear limit holds in every window, the first included.
 limit_error = max(abs(d) for point in limit for d in window_differences(point))
-require(
-    limit_error <= cfg["linear_limit_rtol"],
-    f"at the smallest drive a later window differs by {limit_error:.2e} from the single axis",
+at_most(
+    limit_error,
+    "sweep.linear_limit_rtol",
+    cfg["linear_limit_rtol"],
+    "at the smallest drive a later window differs from the single axis by",
 )
 
 # %% [markdown]

@@ -157,6 +157,39 @@ def test_damped_energy_decays_monotonically():
     assert energy[-1] < 0.1 * energy[0]
 
 
+def _releases(factor, d=0.25, c=0.0):
+    """Releases from rest with the packaging at rest, both tolerances divided by `factor`."""
+    device = {**SOURCE_DEVICE, "d": d, "c": c}
+    return [
+        dual_axis.simulate(
+            "stationary", T8, q0=q0, rtol=RTOL / factor, atol=ATOL / factor, **device
+        )
+        for q0 in ((0.1, 0.1, 0.0), (0.05, -0.1, 0.3))
+    ]
+
+
+def test_the_releases_are_tightened_until_their_energy_drift_meets_the_target():
+    from mems_accel.dual_axis_analysis import conserving_releases, energy_drift
+
+    coarse, fine = energy_drift(_releases(1)), energy_drift(_releases(10))
+    # DOP853's error, and so the drift, falls with the tolerances: ten times tighter, several
+    # times smaller.
+    assert fine < coarse / 3
+    runs, drift, factor = conserving_releases(_releases, math.sqrt(coarse * fine))
+    assert (factor, drift) == (10, fine) and len(runs) == 2
+    _, drift, factor = conserving_releases(_releases, 2 * coarse)  # met at once
+    assert (factor, drift) == (1, coarse)
+
+
+def test_a_drift_that_tighter_tolerances_do_not_lower_fails_the_target():
+    """Damping, a stand-in for a defect of the equations' conservation: its energy loss does
+    not fall with the tolerances, so no factor meets the target and the last is returned."""
+    from mems_accel.dual_axis_analysis import conserving_releases
+
+    _, drift, factor = conserving_releases(lambda f: _releases(f, c=0.5), 1e-9)
+    assert factor == 100 and drift > 0.5
+
+
 def test_tolerance_halving_changes_states_by_a_few_tolerances():
     coarse = dual_axis.simulate("revolving", T20, rtol=RTOL, atol=ATOL, **SOURCE_DEVICE)
     fine = dual_axis.simulate("revolving", T20, rtol=RTOL / 2, atol=ATOL / 2, **SOURCE_DEVICE)

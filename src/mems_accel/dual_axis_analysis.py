@@ -162,6 +162,32 @@ def line_departure(xy):
     return float(math.sqrt(max(mu[0], 0.0) / mu[1]))
 
 
+def energy_drift(runs):
+    """Largest relative change of the mechanical energy over the stationary `runs` [1]."""
+    return max(float(np.max(np.abs(e - e[0])) / e[0]) for e in map(dual_axis.energy, runs))
+
+
+def conserving_releases(release, target, tighter=(1, 10, 100)):
+    """Stationary releases whose energy drift is at most `target`, the solver's tolerances
+    tightened only as far as that needs.
+
+    ``release(factor)`` makes the runs with both tolerances divided by `factor`, for each of
+    `tighter` in turn until the drift meets `target`.  An integration's drift falls with its
+    tolerances and a defect of the equations' conservation does not, so the check then judges
+    the equations, whatever the device's geometry asks of the solver.
+
+    Returns
+    -------
+    (runs, drift, factor) of the first factor that meets `target`, or else of the last.
+    """
+    for factor in tighter:
+        runs = release(factor)
+        drift = energy_drift(runs)
+        if drift <= target:
+            break
+    return runs, drift, factor
+
+
 PATH_RTOL = 1e-11  # path_departure's default relative tolerance [1]
 
 

@@ -16,3 +16,10 @@ def require(condition, message):
     """
     if not condition:
         raise CheckFailed(message)
+
+
+def at_most(value, key, limit, what):
+    """:func:`require` ``value <= limit``, `limit` being the configuration key `key`'s value;
+    the message says `what` was found, and names the key, so that a user knows what to change
+    (e.g. ``"energy drift 8.3e-09, above `dual_axis.energy_drift_target` = 1.0e-09"``)."""
+    require(value <= limit, f"{what} {value:.2g}, above `{key}` = {limit:.2g}")
