@@ -15,3 +15,6 @@ scheduler: greedy
 # jobs finish (764 in a cold build of 67 jobs), and each checks the inputs of every ready job.
 # The same rate counted over ten seconds fires a tenth as often (113 rounds).
 max-jobs-per-timespan: 1000/10s
+# A failed job's log (which ends with the failing cell and why) is printed after Snakemake's
+# own account of the job, so that it is the last thing a user reads.
+show-failed-logs: true

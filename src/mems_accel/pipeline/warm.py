@@ -128,7 +128,9 @@ def _connect(value):
     if why is not None:
         return None, why
     if not value:
-        return None, f"no fork server ({VARIABLE} is not set)"
+        # Said to a user who may never have heard of the variable: what its absence means.
+        why = "the build started none, or this is a cluster node"
+        return None, f"no fork server ({VARIABLE} is unset: {why})"
     conn = socket.socket(socket.AF_UNIX, socket.SOCK_STREAM)
     try:
         conn.connect(value)
