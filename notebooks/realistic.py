@@ -190,7 +190,7 @@ own_t_s = single_axis.settling_time(own.omega0, own.lam, settle_tol)
 own_noise = noise.brownian_acceleration(own.m, own.omega0, own.Q, cfg["T"])
 own_numbers = {
     "name": own.name,
-    "settling_us": own.seconds(own_t_s),  # in the device's unit of time, µs for a MEMS part
+    "settling_us": own.seconds(own_t_s),  # in the unit of its size, µs or ms for a MEMS part
     "settling_band": f"{100 * settle_tol:g} %",
     "zeta": f"{own.zeta:.3g}",
     "omega0": f"{own.omega0:.6g}",

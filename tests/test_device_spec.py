@@ -71,6 +71,10 @@ def test_a_devices_times_are_in_its_unit_with_three_significant_figures():
     dev = Device.from_config(MEMS)  # 1/ω₀ = 13.3 µs
     assert dev.seconds(6 * math.pi / dev.omega0) == "250 µs"  # 6π/(2π·12 kHz) = 1/4 ms
     assert dev.seconds(3.04e-4) == "304 µs"
+    # Each time in the unit of its own size: a long settling of a light damping in ms.
+    assert (dev.seconds(16.51e-3), dev.seconds(1e-3), dev.seconds(0.99e-3)) == (
+        "16.5 ms", "1.00 ms", "990 µs")  # fmt: skip
+    assert (dev.seconds(2.5), dev.seconds(4.2e-8)) == ("2.50 s", "42.0 ns")
     span = dev.time_span("6\\pi", 2.5e-4)
     assert span == "$t \\in [0, 6\\pi/\\omega_0]$ = [0, 250 µs]"
     assert TOY.time_span("6\\pi", 6 * math.pi) == "$t \\in [0, 6\\pi]$ s"

@@ -138,10 +138,14 @@ class Device:
                 return self.f0 * factor, name
         return self.f0, "Hz"
 
-    def seconds(self, t):
-        """`t` [s] as text in the device's time unit, three significant figures: "250 µs"."""
-        factor, name = self.time_unit
-        return f"{significant(3)(t * factor)} {name}"
+    @staticmethod
+    def seconds(t):
+        """`t` [s] as text, three significant figures, in s, ms, µs or ns by its own size, as
+        :func:`length_text` gives lengths: "250 µs", and "16.5 ms", not "16500 µs"."""
+        for factor, name in ((1.0, "s"), (1e3, "ms"), (1e6, "µs")):
+            if abs(t) * factor >= 1.0:
+                return f"{significant(3)(t * factor)} {name}"
+        return f"{significant(3)(t * 1e9)} ns"
 
     def time_span(self, multiple, t_end):
         """The window [0, `t_end`] as text: ``$t \\in [0, M]$ s`` for the source report's toy,
