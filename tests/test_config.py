@@ -143,6 +143,8 @@ def test_an_unknown_motion_is_named():
     [
         ("# mine\nsingel_axis:\n  k: [4.0]\n", "singel_axis", 2, "single_axis"),
         ("device:\n  name: my part\n  m: 2.0e-9\n  f_0: 12000.0\n", "device.f_0", 4, "device.f0"),
+        ("device:\n  name: my part\n  q: 40.0\n", "device.q", 3, "device.Q"),  # case alone
+        ("device:\n  name: my part\n  ZETA: 0.1\n", "device.ZETA", 3, "device.zeta"),
     ],
 )
 def test_a_misspelt_key_is_named_at_its_own_line_with_the_key_it_resembles(

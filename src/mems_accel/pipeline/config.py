@@ -269,13 +269,21 @@ def _error_lines(error, sources):
     known = list(error.schema.get("properties", {}))
     lines = []
     for extra in (k for k in error.instance if k not in known):
-        close = difflib.get_close_matches(str(extra), known, n=1)
-        hint = f", did you mean `{_key((*path, close[0]))}`?" if close else ""
+        meant = _resembled(str(extra), known)
+        hint = f", did you mean `{_key((*path, meant))}`?" if meant else ""
         lines.append(
             f"  `{_key((*path, extra))}` ({sources.describe((*path, extra))}): unknown key"
             f"{hint} (rule: additionalProperties)"
         )
     return lines
+
+
+def _resembled(key, known):
+    """The known key that `key` is likely a slip for: the same but for case (`q` for `Q`),
+    else the closest in spelling, whatever the case; None if none is close."""
+    folded = {k.lower(): k for k in known}
+    close = difflib.get_close_matches(key.lower(), list(folded), n=1)
+    return folded[close[0]] if close else None
 
 
 def _with_defaults(instance, schema):
