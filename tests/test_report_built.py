@@ -6,6 +6,7 @@ import re
 import pytest
 
 from conftest import ROOT
+from mems_accel.pipeline.steps import STEPS
 
 SECTIONS = [
     "Introduction",
@@ -103,6 +104,14 @@ def test_every_figure_is_embedded_and_numbered(html):
         assert f"Figure\u00a0{n}." in fig
         # each caption names the notebook that drew it, linked to its executed HTML
         assert re.search(r'<a href="\.\./results/notebooks/\w+\.html"><code>notebooks/', fig)
+
+
+def test_the_only_files_the_page_links_are_the_animation_and_the_executed_notebooks(html):
+    """The README: the page holds everything else itself."""
+    local = set(re.findall(r'(?:href|src)="(?!#|https?:|data:|mailto:)([^"]+)"', html))
+    drawing = {f"../results/notebooks/{name}.html" for name, s in STEPS.items() if s.figures()}
+    assert local - drawing == {"../figures/dual_axis_animation.gif"}, local - drawing
+    assert drawing <= local  # each step that draws a figure is linked from its caption
 
 
 def test_equations_are_numbered_in_order(html):
