@@ -123,7 +123,8 @@ at_most(
     limit_error,
     "sweep.linear_limit_rtol",
     cfg["linear_limit_rtol"],
-    "at the smallest drive a later window differs from the single axis by",
+    f"at the smallest drive, F/h = {F_min / h:g}, a later window differs from the single axis by",
+    remedy=f"give the grid a smaller drive (`sweep.{cfg['size']}.F`)",
 )
 
 # %% [markdown]

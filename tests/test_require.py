@@ -23,6 +23,9 @@ def test_a_bound_from_the_configuration_is_named_with_its_key_when_it_fails():
     with pytest.raises(CheckFailed) as err:
         at_most(8.25e-9, "dual_axis.energy_drift_target", 1e-9, "energy drift")
     assert str(err.value) == "energy drift 8.2e-09, above `dual_axis.energy_drift_target` = 1e-09"
+    with pytest.raises(CheckFailed) as err:
+        at_most(2.0, "a.b", 1.0, "x is", remedy="make y smaller (`a.y`)")
+    assert str(err.value) == "x is 2, above `a.b` = 1; or make y smaller (`a.y`)"
 
 
 def test_require_still_raises_when_asserts_are_stripped():

@@ -18,8 +18,10 @@ def require(condition, message):
         raise CheckFailed(message)
 
 
-def at_most(value, key, limit, what):
+def at_most(value, key, limit, what, remedy=None):
     """:func:`require` ``value <= limit``, `limit` being the configuration key `key`'s value;
     the message says `what` was found, and names the key, so that a user knows what to change
-    (e.g. ``"energy drift 8.3e-09, above `dual_axis.energy_drift_target` = 1.0e-09"``)."""
-    require(value <= limit, f"{what} {value:.2g}, above `{key}` = {limit:.2g}")
+    (e.g. ``"energy drift 8.3e-09, above `dual_axis.energy_drift_target` = 1.0e-09"``), and
+    the `remedy` other than a wider bound, if there is one."""
+    other = f"; or {remedy}" if remedy else ""
+    require(value <= limit, f"{what} {value:.2g}, above `{key}` = {limit:.2g}{other}")
