@@ -11,9 +11,7 @@ import pytest
 from conftest import ROOT, TINY, job_counts, sweep_folder, workflow
 from mems_accel.pipeline import paths, warm
 
-NOT_PASSED_ON = (
-    f"no fork server ({warm.VARIABLE} is unset: the build started none, or this is a cluster node)"
-)
+NOT_PASSED_ON = f"no fork server ({warm.VARIABLE} unset: the build started none, or a cluster node)"
 
 
 @pytest.mark.slow

@@ -115,7 +115,7 @@ def _stale_socket(path):
 @pytest.mark.parametrize(
     ("value", "why"),
     [
-        (None, f"{warm.VARIABLE} is unset"),  # a cluster node: the variable is not passed on
+        (None, f"{warm.VARIABLE} unset"),  # a cluster node: the variable is not passed on
         ("off", "warm starts are off"),
         ("OFF", "warm starts are off"),
         ("missing", "No such file or directory"),  # a node where the variable is passed on

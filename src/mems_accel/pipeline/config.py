@@ -267,23 +267,15 @@ def _error_lines(error, sources):
         where = sources.describe(path)
         return [f"  `{_key(path)}` ({where}): {_message(error)} (rule: {error.validator})"]
     known = list(error.schema.get("properties", {}))
-    lines = []
+    folded, lines = {k.lower(): k for k in known}, []  # a slip of case alone (q for Q) is close
     for extra in (k for k in error.instance if k not in known):
-        meant = _resembled(str(extra), known)
-        hint = f", did you mean `{_key((*path, meant))}`?" if meant else ""
+        close = difflib.get_close_matches(str(extra).lower(), list(folded), n=1)
+        hint = f", did you mean `{_key((*path, folded[close[0]]))}`?" if close else ""
         lines.append(
             f"  `{_key((*path, extra))}` ({sources.describe((*path, extra))}): unknown key"
             f"{hint} (rule: additionalProperties)"
         )
     return lines
-
-
-def _resembled(key, known):
-    """The known key that `key` is likely a slip for: the same but for case (`q` for `Q`),
-    else the closest in spelling, whatever the case; None if none is close."""
-    folded = {k.lower(): k for k in known}
-    close = difflib.get_close_matches(key.lower(), list(folded), n=1)
-    return folded[close[0]] if close else None
 
 
 def _with_defaults(instance, schema):

@@ -128,9 +128,7 @@ def _connect(value):
     if why is not None:
         return None, why
     if not value:
-        # Said to a user who may never have heard of the variable: what its absence means.
-        why = "the build started none, or this is a cluster node"
-        return None, f"no fork server ({VARIABLE} is unset: {why})"
+        return None, f"no fork server ({VARIABLE} unset: the build started none, or a cluster node)"
     conn = socket.socket(socket.AF_UNIX, socket.SOCK_STREAM)
     try:
         conn.connect(value)
