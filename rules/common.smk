@@ -14,6 +14,7 @@ from snakemake.exceptions import WorkflowError
 from mems_accel.pipeline.config import ConfigError, load_layers, load_schema
 from mems_accel.pipeline import deps, float_kernels, paths, warm
 from mems_accel.pipeline import parameters
+from mems_accel.pipeline.logs import logged
 from mems_accel.pipeline.notebook import RECORD, record_build
 from mems_accel.pipeline.steps import STEPS, SWEEP_POINT_KEYS, figure_files, inputs_of, priority
 
@@ -141,9 +142,9 @@ def nb_params(name):
 # Jobs run their module through mems_accel.pipeline.warm: forked from a process that has
 # already imported NumPy, SciPy, SymPy and Matplotlib (the fork server, kept for the length of
 # the build; see onstart), or started cold where there is none.
-NOTEBOOK_SHELL = (
+NOTEBOOK_SHELL = logged(
     "python -m mems_accel.pipeline.warm mems_accel.pipeline.notebook {input.notebook}"
-    " --job {params.job:q} --ipynb {output.ipynb} --html {output.html} 2> >(tee {log} >&2)"
+    " --job {params.job:q} --ipynb {output.ipynb} --html {output.html}"
 )
 
 

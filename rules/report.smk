@@ -31,9 +31,11 @@ rule report:
     benchmark:
         "benchmarks/report.tsv"
     shell:
-        "python -m mems_accel.pipeline.warm mems_accel.pipeline.report {input.source}"
-        " --template {input.template} --css {input.css} --bibliography {input.bibliography} --results {input.results} {input.figures} --pdf {output.pdf} --html {output.html}"
-        " --captions {output.captions} 2> >(tee {log} >&2)"
+        logged(
+            "python -m mems_accel.pipeline.warm mems_accel.pipeline.report {input.source}"
+            " --template {input.template} --css {input.css} --bibliography {input.bibliography} --results {input.results} {input.figures} --pdf {output.pdf} --html {output.html}"
+            " --captions {output.captions}"
+        )
 
 
 rule rulegraph:
@@ -59,5 +61,7 @@ rule rulegraph:
     priority: 10
     # Both ends of the pipe log to the job's log.
     shell:
-        "(python -m snakemake -s {input.snakefile} --rulegraph --nolock --quiet all"
-        " | python -m mems_accel.pipeline.warm mems_accel.figures.dag > {output}) 2> >(tee {log} >&2)"
+        logged(
+            "(python -m snakemake -s {input.snakefile} --rulegraph --nolock --quiet all"
+            " | python -m mems_accel.pipeline.warm mems_accel.figures.dag > {output})"
+        )

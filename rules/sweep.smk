@@ -25,6 +25,8 @@ rule sweep_point:
         **keyed_params(SWEEP_POINT_KEYS),
         config_values=json.dumps(parameters.flat(config, SWEEP_POINT_KEYS), sort_keys=True),
     shell:
-        "python -m mems_accel.pipeline.warm mems_accel.pipeline.sweep_point"
-        " --k {wildcards.k} --c {wildcards.c} --F {wildcards.F} --params {params.config_values:q}"
-        " --numeric {input.numeric} --out {output} 2> >(tee {log} >&2)"
+        logged(
+            "python -m mems_accel.pipeline.warm mems_accel.pipeline.sweep_point"
+            " --k {wildcards.k} --c {wildcards.c} --F {wildcards.F} --params {params.config_values:q}"
+            " --numeric {input.numeric} --out {output}"
+        )

@@ -75,6 +75,34 @@ def test_the_tiny_build_draws_the_workflow_graph_without_graphviz(tiny_build):
     assert figure.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
 
 
+def _shell_job(command, tmp_path):
+    """A job's shell `command` (its ``{log}`` the file ``job.log``), run by bash in Snakemake's
+    strict mode with a tee that waits half a second before it copies; the finished process,
+    with its standard output and error in files, and the log as it was the moment bash ended."""
+    bin_ = tmp_path / "bin"
+    bin_.mkdir()
+    (bin_ / "tee").write_text(f'#!/bin/sh\nsleep 0.5\nexec {shutil.which("tee")} "$@"\n')
+    (bin_ / "tee").chmod(0o755)
+    log, out, err = (tmp_path / name for name in ("job.log", "out", "err"))
+    script = "set -euo pipefail; " + command.format(log=log)
+    with open(out, "w") as o, open(err, "w") as e:  # not pipes: the tee would hold one open
+        proc = subprocess.run(
+            ["bash", "-c", script], stdout=o, stderr=e, env={"PATH": f"{bin_}:{os.defpath}"}
+        )
+    return proc, log.read_text() if log.exists() else None, out.read_text()
+
+
+def test_a_jobs_log_is_whole_when_its_command_ends(tmp_path):
+    """The rules' shell commands copy standard error to the log through `logged`, a pipeline
+    that bash waits for: even a slow tee has written the whole log when the job ends, with the
+    command's exit status kept and its standard output apart."""
+    from mems_accel.pipeline.logs import logged
+
+    proc, log, out = _shell_job(logged("sh -c 'echo out; echo err >&2; exit 3'"), tmp_path)
+    assert (proc.returncode, log, out) == (3, "err\n", "out\n")
+    assert (tmp_path / "err").read_text() == "err\n"
+
+
 def test_the_stand_in_for_graphviz_fails_and_records_each_call(tmp_path):
     """What the two tests above lean on: a run of ``dot`` through that PATH fails, as a missing
     command does, and is recorded."""
