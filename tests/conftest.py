@@ -236,15 +236,20 @@ def offline(cmd, env):
     return cmd, env, "loopback proxy only (no unprivileged network namespace here)"
 
 
+def stand_in(env, folder, name, script):
+    """`env` with the shell `script` as the command `name`, kept in `folder`, first on PATH."""
+    folder.mkdir(parents=True, exist_ok=True)
+    command = folder / name
+    command.write_text(f"#!/bin/sh\n{script}")
+    command.chmod(0o755)
+    return {**env, "PATH": f"{folder}{os.pathsep}{env.get('PATH', os.defpath)}"}
+
+
 def without_graphviz(env, folder):
     """`env` with a ``dot`` of `folder` first on its PATH, which fails as a missing command does
     (exit 127) and appends each call to ``folder/calls``: a process that runs Graphviz fails
     and leaves the record, whether or not the system has Graphviz."""
-    folder.mkdir(parents=True, exist_ok=True)
-    dot = folder / "dot"
-    dot.write_text(f'#!/bin/sh\necho "dot $*" >> "{folder / "calls"}"\nexit 127\n')
-    dot.chmod(0o755)
-    return {**env, "PATH": f"{folder}{os.pathsep}{env.get('PATH', os.defpath)}"}
+    return stand_in(env, folder, "dot", f'echo "dot $*" >> "{folder / "calls"}"\nexit 127\n')
 
 
 def quick_sweep_spec(**changes):
@@ -277,7 +282,7 @@ class Build:
     seconds: float
     checkout_before: dict = None  # checkout_state() before and after the build
     checkout_after: dict = None
-    env: dict = None  # where not the default, manifest.env_for(root)
+    env: dict = None  # the environment it ran in, where that is not manifest.env_for(root)
 
     @property
     def output(self):

@@ -16,7 +16,7 @@ import pytest
 
 import edit_each
 import edit_keys
-from conftest import DEVICE, ROOT, TINY, scheduled, without_graphviz, workflow
+from conftest import DEVICE, ROOT, TINY, scheduled, stand_in, without_graphviz, workflow
 from mems_accel.pipeline import config, deps, manifest, notebook, paths, steps
 from mems_accel.pipeline.steps import STEPS
 
@@ -79,16 +79,12 @@ def _shell_job(command, tmp_path):
     """A job's shell `command` (its ``{log}`` the file ``job.log``), run by bash in Snakemake's
     strict mode with a tee that waits half a second before it copies; the finished process,
     with its standard output and error in files, and the log as it was the moment bash ended."""
-    bin_ = tmp_path / "bin"
-    bin_.mkdir()
-    (bin_ / "tee").write_text(f'#!/bin/sh\nsleep 0.5\nexec {shutil.which("tee")} "$@"\n')
-    (bin_ / "tee").chmod(0o755)
+    slow_tee = f'sleep 0.5\nexec {shutil.which("tee")} "$@"\n'
+    env = stand_in({"PATH": os.defpath}, tmp_path / "bin", "tee", slow_tee)
     log, out, err = (tmp_path / name for name in ("job.log", "out", "err"))
     script = "set -euo pipefail; " + command.format(log=log)
     with open(out, "w") as o, open(err, "w") as e:  # not pipes: the tee would hold one open
-        proc = subprocess.run(
-            ["bash", "-c", script], stdout=o, stderr=e, env={"PATH": f"{bin_}:{os.defpath}"}
-        )
+        proc = subprocess.run(["bash", "-c", script], stdout=o, stderr=e, env=env)
     return proc, log.read_text() if log.exists() else None, out.read_text()
 
 
